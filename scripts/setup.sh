@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The one place that installs what legik needs (Debian 12, as root) and builds a Release tree.
+# Idempotent: packages already present are skipped; the build is incremental.
+#   scripts/setup.sh [BUILD_DIR]     (default: build)
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-"$here/build"}
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev                       # core: linear algebra
+  liburdfdom-dev                      # model loading
+  libmujoco-dev libqhull-dev libgl-dev libegl-dev libosmesa6-dev libglfw3-dev  # simulation, rendering
+  libgtest-dev libbenchmark-dev liborocos-kdl-dev                            # tests, benchmarks, peer
+  libcli11-dev nlohmann-json3-dev     # command line, robot description / summaries
+  ffmpeg python3-matplotlib           # video, figures
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j "$(nproc)"

@@ -1,0 +1,144 @@
+#include "legik/urdf/urdf_loader.hpp"
+
+#include <console_bridge/console.h>
+
+#include <Eigen/Geometry>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+
+#include "legik/error.hpp"
+
+namespace legik::urdf {
+
+namespace {
+
+// urdfdom reports why it failed only through console_bridge: capture the first error.
+class ErrorCapture : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+std::mutex g_console_mutex;  // console_bridge's handler is process-wide
+
+Eigen::Vector3d toEigen(const ::urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+Eigen::Matrix3d toEigen(const ::urdf::Rotation& r) {
+  return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+}
+bool finite(const ::urdf::Pose& p) {
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
+         std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) &&
+         std::isfinite(p.rotation.w);
+}
+
+// Document order of the joints: urdfdom keeps them in a name-sorted map.
+std::map<std::string, int> jointDocumentOrder(const std::string& xml) {
+  std::map<std::string, int> order;
+  static const std::regex joint_tag(R"(<joint\b[^>]*?\bname\s*=\s*["']([^"']+)["'])");
+  int k = 0;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), joint_tag); it != std::sregex_iterator(); ++it)
+    order.emplace((*it)[1].str(), k++);
+  return order;
+}
+
+}  // namespace
+
+ModelBuilder builderFromString(const std::string& xml, const std::string& source) {
+  auto fail = [&](const std::string& what) -> void { throw ModelError(source + ": " + what); };
+
+  ::urdf::ModelInterfaceSharedPtr robot;
+  {
+    std::lock_guard<std::mutex> lock(g_console_mutex);
+    ErrorCapture capture;
+    console_bridge::useOutputHandler(&capture);
+    try {
+      robot = ::urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      capture.first_error = e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    if (!robot)
+      fail(capture.first_error.empty() ? std::string("not a valid URDF") : capture.first_error);
+  }
+
+  ModelBuilder builder(robot->getName());
+  builder.setSource(source);
+  for (const auto& [name, link] : robot->links_) {
+    LinkSpec spec;
+    spec.name = name;
+    if (link->inertial) {
+      const ::urdf::Inertial& in = *link->inertial;
+      if (!finite(in.origin)) fail("link '" + name + "': inertial origin must be finite");
+      Eigen::Matrix3d I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const Eigen::Matrix3d R = toEigen(in.origin.rotation);
+      spec.mass = in.mass;
+      spec.com = toEigen(in.origin.position);
+      spec.inertia = R * I * R.transpose();  // URDF gives it in the inertial frame
+    }
+    builder.addLink(spec);
+  }
+
+  const std::map<std::string, int> order = jointDocumentOrder(xml);
+  std::vector<std::pair<int, ::urdf::JointSharedPtr>> joints;
+  for (const auto& [name, joint] : robot->joints_) {
+    auto it = order.find(name);
+    joints.emplace_back(it == order.end() ? static_cast<int>(order.size()) : it->second, joint);
+  }
+  std::stable_sort(joints.begin(), joints.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  for (const auto& [_, joint] : joints) {
+    JointSpec spec;
+    spec.name = joint->name;
+    spec.parent = joint->parent_link_name;
+    spec.child = joint->child_link_name;
+    switch (joint->type) {
+      case ::urdf::Joint::REVOLUTE: spec.type = JointSpecType::Revolute; break;
+      case ::urdf::Joint::CONTINUOUS: spec.type = JointSpecType::Continuous; break;
+      case ::urdf::Joint::PRISMATIC: spec.type = JointSpecType::Prismatic; break;
+      case ::urdf::Joint::FIXED: spec.type = JointSpecType::Fixed; break;
+      case ::urdf::Joint::FLOATING:
+        fail("joint '" + joint->name + "': type 'floating' is not supported inside the tree (the base is already floating)");
+        break;
+      case ::urdf::Joint::PLANAR:
+        fail("joint '" + joint->name + "': type 'planar' is not supported");
+        break;
+      default: fail("joint '" + joint->name + "': unknown joint type");
+    }
+    const ::urdf::Pose& X = joint->parent_to_joint_origin_transform;
+    if (!finite(X)) fail("joint '" + joint->name + "': origin must be finite (NaN or Inf found)");
+    spec.origin_rotation = toEigen(X.rotation);
+    spec.origin_translation = toEigen(X.position);
+    spec.axis = toEigen(joint->axis);
+    if (joint->limits) {
+      spec.lower_limit = joint->limits->lower;
+      spec.upper_limit = joint->limits->upper;
+      if (joint->limits->velocity > 0) spec.velocity_limit = joint->limits->velocity;
+      if (joint->limits->effort > 0) spec.effort_limit = joint->limits->effort;
+    }
+    builder.addJoint(spec);
+  }
+  return builder;
+}
+
+ModelBuilder builderFromFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ModelError(path + ": cannot open the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return builderFromString(ss.str(), path);
+}
+
+Model loadModel(const std::string& path, const std::vector<FrameSpec>& frames) {
+  ModelBuilder builder = builderFromFile(path);
+  for (const FrameSpec& f : frames) builder.addFrame(f);
+  return builder.build();
+}
+
+}  // namespace legik::urdf
