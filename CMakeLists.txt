@@ -32,11 +32,12 @@ target_link_libraries(legik_core PUBLIC Eigen3::Eigen)
 # ---------------------------------------------------------------- legik::urdf (urdfdom)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(nlohmann_json 3 REQUIRED)
 file(GLOB LEGIK_URDF_SOURCES CONFIGURE_DEPENDS src/urdf/*.cpp)
 add_library(legik_urdf ${LEGIK_URDF_SOURCES})
 add_library(legik::urdf ALIAS legik_urdf)
 set_target_properties(legik_urdf PROPERTIES EXPORT_NAME urdf OUTPUT_NAME legik_urdf)
-target_link_libraries(legik_urdf PUBLIC legik_core PRIVATE PkgConfig::URDFDOM)
+target_link_libraries(legik_urdf PUBLIC legik_core PRIVATE PkgConfig::URDFDOM nlohmann_json::nlohmann_json)
 
 install(TARGETS legik_core legik_urdf EXPORT legikTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -56,7 +57,6 @@ if(LEGIK_BUILD_SIM)
     endif()
   endforeach()
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_keep}")
-  find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)
 
   file(GLOB LEGIK_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)

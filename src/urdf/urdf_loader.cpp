@@ -63,8 +63,9 @@ ModelBuilder builderFromString(const std::string& xml, const std::string& source
       capture.first_error = e.what();
     }
     console_bridge::restorePreviousOutputHandler();
-    if (!robot)
-      fail(capture.first_error.empty() ? std::string("not a valid URDF") : capture.first_error);
+    // urdfdom may log an error (e.g. an unparsable number) and still return a robot: refuse it.
+    if (!robot || !capture.first_error.empty())
+      fail("not a valid URDF: " + (capture.first_error.empty() ? std::string("urdfdom rejected it") : capture.first_error));
   }
 
   ModelBuilder builder(robot->getName());

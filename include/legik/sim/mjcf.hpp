@@ -1,0 +1,28 @@
+// A MuJoCo scene (MJCF) generated from a legik Model and its RobotDescription, so that any
+// URDF robot with a description file walks without a hand-written MJCF. One MuJoCo body per
+// legik body (fixed-joint links already merged), with the same inertial parameters; the feet
+// are spheres, the only geoms that collide (with the floor); torque motors limited to the
+// description's torque limits; joint armature; a "stand" keyframe with the feet on the floor.
+#pragma once
+
+#include <string>
+
+#include "legik/model.hpp"
+#include "legik/urdf/robot_description.hpp"
+
+namespace legik::sim {
+
+struct SceneOptions {
+  double timestep = 0.001;        // s, physics step
+  double floor_friction = -1.0;   // < 0: the description's friction
+  double contact_timeconst = 0.005;  // s, MuJoCo solref time constant of the foot contacts
+  double contact_dampratio = 1.0;
+};
+
+std::string generateMjcf(const Model& model, const RobotDescription& robot, const SceneOptions& options = {});
+
+// Height of the base origin above the floor with the joints at `joints` and the base level,
+// such that the lowest foot sphere touches the floor.
+double standingHeight(const Model& model, const RobotDescription& robot, const Eigen::VectorXd& joints);
+
+}  // namespace legik::sim

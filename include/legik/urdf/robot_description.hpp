@@ -1,0 +1,63 @@
+// The robot-specific facts a walk needs, kept beside the model in a small JSON file
+// (e.g. robots/littledog/littledog.robot.json) rather than in code: which links carry the feet
+// and where, the leg order, the nominal stance, servo gains, armature and gait defaults.
+// Torque limits are the URDF joints' effort limits unless the file overrides them.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "legik/model.hpp"
+
+namespace legik {
+
+struct LegDescription {
+  std::string name;       // e.g. "fl"
+  std::string foot_link;  // the link carrying the foot
+  Eigen::Vector3d foot_offset = Eigen::Vector3d::Zero();  // foot centre in that link's frame
+  std::string knee_joint;  // for the knee-velocity figures; may be empty
+};
+
+struct ServoSettings {
+  double kp = 10.0;        // N·m/rad
+  double kd = 0.3;         // N·m·s/rad
+  double armature = 0.0;   // kg·m², reflected rotor inertia added to each joint in simulation
+};
+
+struct GaitDefaults {
+  double period = 6.0;   // s per gait cycle
+  double stride = 0.08;  // m per cycle
+  double lift = 0.025;   // m
+  double margin = 0.015; // m inside the support triangle
+  std::vector<int> swing_order;  // leg indices
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string source;     // the description file
+  std::string urdf_path;  // resolved relative to the description file
+  std::vector<LegDescription> legs;
+  double foot_radius = 0.01;
+  std::map<std::string, double> stance;  // joint name → angle
+  ServoSettings servo;
+  std::map<std::string, double> torque_limits;  // overrides of the URDF efforts
+  double friction = 1.0;
+  GaitDefaults gait;
+
+  // Throws ModelError "FILE: problem" for a missing file, bad JSON, a missing or mistyped field.
+  static RobotDescription load(const std::string& path);
+
+  // The URDF model with one frame per foot, named "<leg>_foot" (a URDF link of that name at
+  // offset zero serves as it is; any other clash is a ModelError).
+  Model buildModel() const;
+  // Frame index of each leg's foot, in leg order (the model must come from buildModel()).
+  std::vector<int> footFrames(const Model& model) const;
+  // The stance joint angles in the model's joint order; throws on an unknown joint name.
+  Eigen::VectorXd stanceJoints(const Model& model) const;
+  // Torque limit of each joint in the model's joint order (finite, > 0).
+  Eigen::VectorXd torqueLimits(const Model& model) const;
+};
+
+}  // namespace legik

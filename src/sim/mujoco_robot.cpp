@@ -1,0 +1,118 @@
+#include "legik/sim/mujoco_robot.hpp"
+
+#include <Eigen/Geometry>
+#include <cstring>
+#include <memory>
+
+#include "legik/error.hpp"
+
+namespace legik::sim {
+
+namespace {
+
+mjModel* compile(const std::string& xml, const std::string& source) {
+  // The text goes through MuJoCo's virtual file system: no temporary file.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "legik_scene.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw ModelError(source + ": cannot stage the MJCF in MuJoCo's VFS");
+  const int i = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!m) throw ModelError(source + ": MuJoCo cannot compile the scene: " + error);
+  return m;
+}
+
+int require(const mjModel* m, int type, const std::string& name, const char* what) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw ModelError(std::string("MuJoCo scene has no ") + what + " '" + name + "'");
+  return id;
+}
+
+}  // namespace
+
+MujocoRobot::MujocoRobot(const Model& model, const RobotDescription& robot, const std::string& mjcf_xml)
+    : model_(model), m_(compile(mjcf_xml, robot.source)), d_(mj_makeData(m_)) {
+  base_body_ = require(m_, mjOBJ_BODY, model.body(0).name, "body");
+  const int root = m_->body_jntadr[base_body_];
+  if (root < 0 || m_->jnt_type[root] != mjJNT_FREE) throw ModelError("MuJoCo scene: the base body has no free joint");
+  base_qpos_ = m_->jnt_qposadr[root];
+  base_dof_ = m_->jnt_dofadr[root];
+  for (int j = 0; j < model.jointCount(); ++j) {
+    const int id = require(m_, mjOBJ_JOINT, model.jointName(j), "joint");
+    qpos_.push_back(m_->jnt_qposadr[id]);
+    dof_.push_back(m_->jnt_dofadr[id]);
+    actuator_.push_back(require(m_, mjOBJ_ACTUATOR, model.jointName(j), "actuator"));
+  }
+  for (const LegDescription& leg : robot.legs) {
+    foot_sites_.push_back(require(m_, mjOBJ_SITE, leg.name + "_foot", "site"));
+    foot_geoms_.push_back(require(m_, mjOBJ_GEOM, leg.name + "_foot", "geom"));
+  }
+}
+
+MujocoRobot::~MujocoRobot() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void MujocoRobot::readConfiguration(Configuration& q) const {
+  const mjtNum* qpos = d_->qpos;
+  q.base_position = Eigen::Vector3d(qpos[base_qpos_], qpos[base_qpos_ + 1], qpos[base_qpos_ + 2]);
+  q.base_orientation = Eigen::Quaterniond(qpos[base_qpos_ + 3], qpos[base_qpos_ + 4], qpos[base_qpos_ + 5],
+                                          qpos[base_qpos_ + 6]).normalized();
+  for (int j = 0; j < model_.jointCount(); ++j) q.joints[j] = qpos[qpos_[j]];
+}
+
+void MujocoRobot::readVelocity(Eigen::Ref<Eigen::VectorXd> v) const {
+  const int n = model_.jointCount();
+  const mjtNum* qvel = d_->qvel;
+  for (int j = 0; j < n; ++j) v[j] = qvel[dof_[j]];
+  const Eigen::Quaterniond Q(d_->qpos[base_qpos_ + 3], d_->qpos[base_qpos_ + 4], d_->qpos[base_qpos_ + 5],
+                             d_->qpos[base_qpos_ + 6]);
+  v.segment<3>(n) = Eigen::Vector3d(qvel[base_dof_], qvel[base_dof_ + 1], qvel[base_dof_ + 2]);
+  v.segment<3>(n + 3) = Q.normalized() * Eigen::Vector3d(qvel[base_dof_ + 3], qvel[base_dof_ + 4], qvel[base_dof_ + 5]);
+}
+
+void MujocoRobot::writeConfiguration(const Configuration& q) const {
+  mjtNum* qpos = d_->qpos;
+  for (int k = 0; k < 3; ++k) qpos[base_qpos_ + k] = q.base_position[k];
+  const Eigen::Quaterniond Q = q.base_orientation.normalized();
+  qpos[base_qpos_ + 3] = Q.w();
+  qpos[base_qpos_ + 4] = Q.x();
+  qpos[base_qpos_ + 5] = Q.y();
+  qpos[base_qpos_ + 6] = Q.z();
+  for (int j = 0; j < model_.jointCount(); ++j) qpos[qpos_[j]] = q.joints[j];
+}
+
+void MujocoRobot::convertJacobian(const mjtNum* jac, Eigen::Ref<Matrix3X> J) const {
+  using RowMajor = Eigen::Matrix<mjtNum, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajor> Jm(jac, 3, m_->nv);
+  const int n = model_.jointCount();
+  for (int j = 0; j < n; ++j) J.col(j) = Jm.col(dof_[j]);
+  J.middleCols<3>(n) = Jm.middleCols<3>(base_dof_);
+  // qvel holds ω in the body frame: J_mj ω_body = J_mj Rᵀ ω_world.
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d_->xmat + 9 * base_body_);
+  J.middleCols<3>(n + 3) = Jm.middleCols<3>(base_dof_ + 3) * R.transpose();
+}
+
+void MujocoRobot::setTorques(const Eigen::Ref<const Eigen::VectorXd>& tau) const {
+  for (int j = 0; j < model_.jointCount(); ++j) d_->ctrl[actuator_[j]] = tau[j];
+}
+
+void MujocoRobot::footNormalForces(Eigen::Ref<Eigen::VectorXd> forces) const {
+  forces.setZero();
+  mjtNum f[6];
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    for (size_t leg = 0; leg < foot_geoms_.size(); ++leg) {
+      if (con.geom1 != foot_geoms_[leg] && con.geom2 != foot_geoms_[leg]) continue;
+      mj_contactForce(m_, d_, c, f);  // contact frame: f[0] is the normal force
+      forces[leg] += std::abs(f[0]);
+    }
+  }
+}
+
+}  // namespace legik::sim
