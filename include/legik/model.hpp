@@ -86,6 +86,8 @@ class Model {
   // the body's x/y/z axis (else -1), and whether the joint origin has no rotation.
   int axisKind(int b) const { return axis_kind_[b]; }
   bool originIsIdentity(int b) const { return origin_identity_[b]; }
+  // Whether frame f coincides with its body's frame (identity placement).
+  bool frameIsBodyFrame(int f) const { return frame_is_body_[f]; }
 
  private:
   friend class ModelBuilder;
@@ -95,6 +97,7 @@ class Model {
   std::vector<double> subtree_mass_;
   std::vector<int> axis_kind_;
   std::vector<bool> origin_identity_;
+  std::vector<bool> frame_is_body_;
   double total_mass_ = 0.0;
 };
 

@@ -53,8 +53,14 @@ void forwardKinematics(const Model& model, Data& data, const Configuration& q) {
   const auto& frames = model.frames();
   for (int f = 0; f < model.frameCount(); ++f) {
     const Frame& fr = frames[f];
-    data.frame_rotation[f] = data.body_rotation[fr.body] * fr.rotation;
-    data.frame_position[f] = data.body_position[fr.body] + data.body_rotation[fr.body] * fr.translation;
+    const Eigen::Matrix3d& Rb = data.body_rotation[fr.body];
+    if (model.frameIsBodyFrame(f)) {  // a body's own frame: no product needed
+      data.frame_rotation[f] = Rb;
+      data.frame_position[f] = data.body_position[fr.body];
+      continue;
+    }
+    data.frame_rotation[f].noalias() = Rb * fr.rotation;
+    data.frame_position[f].noalias() = data.body_position[fr.body] + Rb * fr.translation;
   }
 }
 

@@ -232,6 +232,9 @@ Model ModelBuilder::build() const {
     model.origin_identity_.push_back((b.origin_rotation - Eigen::Matrix3d::Identity()).norm() < 1e-15);
   }
 
+  for (const Frame& f : model.frames_)
+    model.frame_is_body_.push_back(f.translation.isZero(0.0) && f.rotation.isIdentity(0.0));
+
   // --- masses
   model.subtree_mass_.assign(model.bodies_.size(), 0.0);
   for (int b = model.bodyCount() - 1; b >= 0; --b) {
