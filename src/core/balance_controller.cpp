@@ -1,0 +1,211 @@
+#include "legik/balance_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "legik/error.hpp"
+
+namespace legik {
+
+const char* toString(BalanceMethod method) {
+  switch (method) {
+    case BalanceMethod::Method1: return "method1";
+    case BalanceMethod::Method2: return "method2";
+    case BalanceMethod::Method3: return "method3";
+    case BalanceMethod::AdaptiveMethod3: return "adaptive_method3";
+  }
+  return "unknown";
+}
+
+namespace {
+
+void requireNonNegative(const char* name, double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    throw InvalidArgument(std::string("BalanceConfig: ") + name + " = " + std::to_string(value) +
+                          " must be finite and >= 0");
+  }
+}
+
+void requireShape(const char* name, Eigen::Index rows, Eigen::Index cols, int max_rows, int nv) {
+  if (rows > max_rows || (rows > 0 && cols != nv)) {
+    throw InvalidArgument(std::string("BalanceController::solve: ") + name + " is " +
+                          std::to_string(rows) + " x " + std::to_string(cols) + ", expected at most " +
+                          std::to_string(max_rows) + " rows of nv = " + std::to_string(nv) +
+                          " columns");
+  }
+}
+
+void requireSize(const char* name, Eigen::Index size, Eigen::Index rows) {
+  if (size != rows) {
+    throw InvalidArgument(std::string("BalanceController::solve: ") + name + " has size " +
+                          std::to_string(size) + ", its Jacobian has " + std::to_string(rows) +
+                          " rows");
+  }
+}
+
+}  // namespace
+
+BalanceController::BalanceController(const BalanceCapacity& capacity, const BalanceConfig& config)
+    : capacity_(capacity) {
+  if (capacity.nv < 6 || capacity.max_stance_rows < 0 || capacity.max_swing_rows < 0 ||
+      capacity.max_cogxy_rows < 0 || capacity.max_posture_rows < 0) {
+    throw InvalidArgument("BalanceController: invalid capacity (nv " + std::to_string(capacity.nv) +
+                          " must be >= 6, row counts >= 0)");
+  }
+  const int nv = capacity.nv;
+  const int rows_B = capacity.max_stance_rows + capacity.max_cogxy_rows;
+  const int rows_A = rows_B + capacity.max_swing_rows;
+  JA_.setZero(rows_A, nv);
+  xA_.setZero(rows_A);
+  xP_.setZero(capacity.max_posture_rows);
+  A_.reserve(rows_A, nv);
+  B_.reserve(rows_B, nv);
+  swing_.reserve(capacity.max_swing_rows, nv);
+  P_.reserve(capacity.max_posture_rows, nv);
+  term_.setZero(nv);
+  term2_.setZero(nv);
+  rows_work_.setZero(std::max(rows_A, capacity.max_posture_rows));
+  setConfig(config);
+}
+
+void BalanceController::setConfig(const BalanceConfig& config) {
+  requireNonNegative("lambda", config.lambda);
+  requireNonNegative("lambda_max", config.lambda_max);
+  requireNonNegative("rank_tolerance", config.rank_tolerance);
+  requireNonNegative("epsilon", config.epsilon);
+  if (config.epsilon == 0.0) throw InvalidArgument("BalanceConfig: epsilon must be > 0");
+  config_ = config;
+  for (PseudoInverse* p : {&A_, &B_, &swing_, &P_}) p->setTolerance(config.rank_tolerance);
+}
+
+double BalanceController::adaptiveDamping(double sigma_min, double epsilon, double lambda_max) {
+  if (sigma_min >= epsilon) return 0.0;
+  const double ratio = sigma_min / epsilon;
+  return lambda_max * std::sqrt(1.0 - ratio * ratio);
+}
+
+void BalanceController::load(const BalanceTasks& t) {
+  const int nv = capacity_.nv;
+  requireShape("J_stance", t.stance.rows(), t.stance.cols(), capacity_.max_stance_rows, nv);
+  requireShape("J_swing", t.swing.rows(), t.swing.cols(), capacity_.max_swing_rows, nv);
+  requireShape("J_cogxy", t.cogxy.rows(), t.cogxy.cols(), capacity_.max_cogxy_rows, nv);
+  requireShape("J_P", t.posture.rows(), t.posture.cols(), capacity_.max_posture_rows, nv);
+  requireSize("swing_velocity", t.swing_velocity.size(), t.swing.rows());
+  requireSize("cogxy_velocity", t.cogxy_velocity.size(), t.cogxy.rows());
+  requireSize("posture_velocity", t.posture_velocity.size(), t.posture.rows());
+  stance_rows_ = static_cast<int>(t.stance.rows());
+  cogxy_rows_ = static_cast<int>(t.cogxy.rows());
+  swing_rows_ = static_cast<int>(t.swing.rows());
+  posture_rows_ = static_cast<int>(t.posture.rows());
+  const int rows_B = stance_rows_ + cogxy_rows_, rows_A = rows_B + swing_rows_;
+
+  JA_.topRows(stance_rows_) = t.stance;
+  JA_.middleRows(stance_rows_, cogxy_rows_) = t.cogxy;
+  JA_.middleRows(rows_B, swing_rows_) = t.swing;
+  xA_.head(stance_rows_).setZero();  // stance feet do not move
+  xA_.segment(stance_rows_, cogxy_rows_) = t.cogxy_velocity;
+  xA_.segment(rows_B, swing_rows_) = t.swing_velocity;
+  xP_.head(posture_rows_) = t.posture_velocity;
+
+  B_.setMatrix(JA_.topRows(rows_B));
+  A_.setMatrix(JA_.topRows(rows_A));
+  P_.setMatrix(t.posture);
+  // σ_min of J_B and J_A: diagnostics, singularity test of the undamped inversions, adaptive λ.
+  B_.analyze();
+  if (swing_rows_ == 0) {
+    A_.setDiagnostics(B_.diagnostics());  // J_A = J_B: do not decompose it twice
+  } else {
+    A_.analyze();
+  }
+}
+
+// Method 1, equation (17):  q̇ = J_A# ẋ_A + N_A J_P# ẋ_P.
+SolveStatus BalanceController::method1(Eigen::Ref<Eigen::VectorXd> qdot) {
+  const SolveStatus status = worst(A_.factorize(0.0), P_.factorize(0.0));
+  P_.solve(xP(), term_);                // J_P# ẋ_P
+  A_.projectNullSpace(term_, term_);    // N_A J_P# ẋ_P
+  A_.solve(xA(), qdot);                 // J_A# ẋ_A
+  qdot += term_;
+  return status;
+}
+
+// Method 2, equation (19):  q̇ = J_B# ẋ_B + N_B J_swing# ẋ_swing + N_B N_A^λ J_P# ẋ_P,
+// evaluated as J_B# ẋ_B + N_B (J_swing# ẋ_swing + N_A^λ J_P# ẋ_P): N_B applied once.
+SolveStatus BalanceController::method2(double lambda, Eigen::Ref<Eigen::VectorXd> qdot) {
+  SolveStatus status = worst(B_.factorize(0.0), worst(A_.factorize(lambda), P_.factorize(0.0)));
+  P_.solve(xP(), term_);                // J_P# ẋ_P
+  A_.projectNullSpace(term_, term_);    // N_A^λ J_P# ẋ_P
+  if (swing_rows_ > 0) {
+    status = worst(status, swing_.compute(JA_.middleRows(B_.rows(), swing_rows_)));
+    swing_.solve(xSwing(), term2_);     // J_swing# ẋ_swing
+    term_ += term2_;
+  }
+  B_.projectNullSpace(term_, term_);    // N_B (…)
+  B_.solve(xB(), qdot);                 // J_B# ẋ_B
+  qdot += term_;
+  return status;
+}
+
+// Method 3, equation (23):  q̇ = J_B# ẋ_B + N_B J_A^{#λ} ẋ_A + N_B N_A^λ J_P# ẋ_P,
+// evaluated as J_B# ẋ_B + N_B (J_A^{#λ} ẋ_A + N_A^λ J_P# ẋ_P): N_B applied once.
+SolveStatus BalanceController::method3(double lambda, Eigen::Ref<Eigen::VectorXd> qdot) {
+  const SolveStatus status =
+      worst(B_.factorize(0.0), worst(A_.factorize(lambda), P_.factorize(0.0)));
+  P_.solve(xP(), term_);                // J_P# ẋ_P
+  A_.projectNullSpace(term_, term_);    // N_A^λ J_P# ẋ_P
+  A_.solve(xA(), term2_);               // J_A^{#λ} ẋ_A
+  term_ += term2_;
+  B_.projectNullSpace(term_, term_);    // N_B (…)
+  B_.solve(xB(), qdot);                 // J_B# ẋ_B
+  qdot += term_;
+  return status;
+}
+
+void BalanceController::solve(const BalanceTasks& tasks, BalanceResult& result) {
+  if (result.qdot.size() != capacity_.nv || result.joint_qdot.size() != capacity_.nv - 6) {
+    throw InvalidArgument("BalanceController::solve: result sized for nv = " +
+                          std::to_string(result.qdot.size()) + ", controller has nv = " +
+                          std::to_string(capacity_.nv));
+  }
+  load(tasks);
+  double lambda = 0.0;
+  switch (config_.method) {
+    case BalanceMethod::Method1:
+      result.status = method1(result.qdot);
+      break;
+    case BalanceMethod::Method2:
+      lambda = config_.lambda;
+      result.status = method2(lambda, result.qdot);
+      break;
+    case BalanceMethod::Method3:
+      lambda = config_.lambda;
+      result.status = method3(lambda, result.qdot);
+      break;
+    case BalanceMethod::AdaptiveMethod3:
+      lambda = adaptiveDamping(A_.diagnostics().sigma_min, config_.epsilon, config_.lambda_max);
+      result.status = method3(lambda, result.qdot);
+      break;
+  }
+  result.method = config_.method;
+  result.lambda = lambda;
+  result.sigma_min_A = A_.diagnostics().sigma_min;  // from the SVD if it ran: more accurate
+  result.sigma_min_B = B_.diagnostics().sigma_min;
+  result.joint_qdot = result.qdot.head(capacity_.nv - 6);
+  evaluate(result);
+}
+
+void BalanceController::evaluate(BalanceResult& result) {
+  const int rows_B = B_.rows(), rows_A = A_.rows();
+  auto JAq = rows_work_.head(rows_A);
+  JAq.noalias() = A_.matrix() * result.qdot;
+  result.constraint_residual = JAq.head(stance_rows_).norm();
+  result.cogxy_error = (JAq.segment(stance_rows_, cogxy_rows_) -
+                        xA_.segment(stance_rows_, cogxy_rows_)).norm();
+  result.swing_error = (JAq.segment(rows_B, swing_rows_) - xA_.segment(rows_B, swing_rows_)).norm();
+  auto JPq = rows_work_.head(posture_rows_);
+  JPq.noalias() = P_.matrix() * result.qdot;
+  result.posture_error = (JPq - xP_.head(posture_rows_)).norm();
+}
+
+}  // namespace legik
