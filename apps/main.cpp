@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   legik::cli::addKinematicsCommand(app);
   legik::cli::addMjcfCommand(app);
+  legik::cli::addWalkCommand(app);
+  legik::cli::addCompareCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

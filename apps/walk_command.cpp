@@ -1,0 +1,36 @@
+// `legik walk`: one walk (default: LittleDog, method 3, λ = 0.05), its results table, CSV,
+// JSON summary and figures; optionally a video.
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "legik/error.hpp"
+#include "legik/sim/walk_output.hpp"
+#include "walk_options.hpp"
+
+namespace legik::cli {
+
+void addWalkCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("walk", "Walk a quadruped in MuJoCo with one controller and report the results");
+  auto o = std::make_shared<WalkOptions>();
+  auto video = std::make_shared<std::string>();
+  addWalkOptions(*cmd, *o, true);
+  cmd->add_option("--video", *video, "Also render the walk to this MP4 file (and a still PNG beside it)");
+  cmd->callback([o, video] {
+    const RobotDescription robot = RobotDescription::load(o->robot);
+    const BalanceMethod method = parseMethod(o->controller);
+    const sim::WalkSettings settings = makeSettings(robot, *o, method);
+    std::filesystem::create_directories(o->out);
+    std::cout << "legik walk: " << robot.name << ", " << toString(method) << ", " << settings.gait.cycles
+              << " cycles of " << settings.gait.period << " s, stride " << settings.gait.stride << " m\n";
+    const sim::WalkMetrics m = runAndSave(robot, settings, *o, toString(method));
+    sim::writeSummaryJson(o->out + "/summary.json", {m});
+    sim::printTable(std::cout, {m});
+    if (!video->empty()) renderVideo(robot, settings, *video);
+    if (o->figures) plotFigures(o->out);
+    std::cout << "wrote " << o->out << "/" << toString(method) << ".csv, " << o->out << "/summary.json\n";
+    if (m.fell) throw InvalidArgument("the robot fell");
+  });
+}
+
+}  // namespace legik::cli

@@ -1,0 +1,88 @@
+#include "walk_options.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "legik/error.hpp"
+#include "legik/sim/walk_output.hpp"
+
+namespace legik::cli {
+
+void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
+  o.robot = defaultRobotPath();
+  cmd.add_option("--robot", o.robot, "Robot description (JSON) beside its URDF")->check(CLI::ExistingFile);
+  if (with_controller)
+    cmd.add_option("--controller", o.controller, "method1 | method2 | method3 | adaptive")->capture_default_str();
+  cmd.add_option("--lambda", o.lambda, "Damping λ of methods 2 and 3")->capture_default_str();
+  cmd.add_option("--lambda-max", o.lambda_max, "Adaptive method 3: λ at a singular J_A")->capture_default_str();
+  cmd.add_option("--epsilon", o.epsilon, "Adaptive method 3: σ_min(J_A) below which damping starts")->capture_default_str();
+  cmd.add_option("--cycles", o.cycles, "Gait cycles to walk")->capture_default_str();
+  cmd.add_option("--period", o.period, "Seconds per gait cycle (default: the robot's, 6 for LittleDog)");
+  cmd.add_option("--stride", o.stride, "Forward step of each foot per cycle [m] (default: the robot's)");
+  cmd.add_option("--lift", o.lift, "Swing foot lift [m] (default: the robot's)");
+  cmd.add_option("--margin", o.margin, "COG stability margin inside the support triangle [m]");
+  cmd.add_option("--out", o.out, "Output folder (CSV, JSON summary, figures)")->capture_default_str();
+  cmd.add_flag("!--no-figures", o.figures, "Do not plot the figures");
+  cmd.add_flag("!--no-physics-floor", o.physics_floor, "Do not time MuJoCo replaying the torques alone");
+}
+
+BalanceMethod parseMethod(const std::string& name) {
+  if (name == "method1" || name == "1") return BalanceMethod::Method1;
+  if (name == "method2" || name == "2") return BalanceMethod::Method2;
+  if (name == "method3" || name == "3") return BalanceMethod::Method3;
+  if (name == "adaptive" || name == "adaptive_method3") return BalanceMethod::AdaptiveMethod3;
+  throw InvalidArgument("unknown controller '" + name + "' (choose method1, method2, method3 or adaptive)");
+}
+
+sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method) {
+  sim::WalkSettings s = sim::WalkSettings::forRobot(robot);
+  auto nonNegative = [](double x, const char* what) {
+    if (!std::isfinite(x) || x < 0) throw InvalidArgument(std::string(what) + " must be a finite number >= 0, got " + std::to_string(x));
+  };
+  nonNegative(o.lambda, "--lambda");
+  nonNegative(o.lambda_max, "--lambda-max");
+  if (!std::isfinite(o.epsilon) || o.epsilon <= 0) throw InvalidArgument("--epsilon must be finite and > 0");
+  if (o.cycles < 1) throw InvalidArgument("--cycles must be at least 1, got " + std::to_string(o.cycles));
+  s.controller.method = method;
+  s.controller.lambda = o.lambda;
+  s.controller.lambda_max = o.lambda_max;
+  s.controller.epsilon = o.epsilon;
+  s.gait.cycles = o.cycles;
+  // Options left unset (NaN) keep the robot's values; a NaN given on the command line is
+  // indistinguishable, and the robot's value is finite, so validation still sees numbers.
+  if (!std::isnan(o.period)) s.gait.period = o.period;
+  if (!std::isnan(o.stride)) s.gait.stride = o.stride;
+  if (!std::isnan(o.lift)) s.gait.lift_height = o.lift;
+  if (!std::isnan(o.margin)) s.gait.stability_margin = o.margin;
+  s.validate();
+  return s;
+}
+
+sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettings& settings, const WalkOptions& o,
+                            const std::string& name) {
+  sim::WalkSimulation walk(robot, settings);
+  sim::WalkMetrics m = walk.run();
+  if (o.physics_floor) {
+    m.physics_floor_time = walk.replayTorques();
+    m.floor_ratio = m.wall_time / m.physics_floor_time;
+  }
+  std::vector<std::string> joints;
+  for (int j = 0; j < walk.model().jointCount(); ++j) joints.push_back(walk.model().jointName(j));
+  sim::writeCsv(o.out + "/" + name + ".csv", walk.log(), joints);
+  return m;
+}
+
+void plotFigures(const std::string& out) {
+  const std::string script = LEGIK_PLOT_SCRIPT;
+  if (!std::filesystem::exists(script) || std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0) {
+    std::cerr << "legik: figures skipped (needs /usr/bin/python3 with matplotlib and " << script << ")\n";
+    return;
+  }
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "'";
+  if (std::system(cmd.c_str()) != 0) std::cerr << "legik: plotting failed: " << cmd << "\n";
+}
+
+}  // namespace legik::cli

@@ -1,0 +1,38 @@
+// Options shared by `legik walk` and `legik compare`, and what both do with a finished run.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "legik/sim/walk_simulation.hpp"
+
+namespace legik::cli {
+
+struct WalkOptions {
+  std::string robot;
+  std::string controller = "method3";  // method1 | method2 | method3 | adaptive
+  double lambda = 0.05;
+  double lambda_max = 0.05;
+  double epsilon = 0.05;
+  int cycles = 3;
+  double period = std::nan("");   // NaN: the robot description's value
+  double stride = std::nan("");
+  double lift = std::nan("");
+  double margin = std::nan("");
+  std::string out = "out";
+  bool figures = true;
+  bool physics_floor = true;
+};
+
+void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller);
+BalanceMethod parseMethod(const std::string& name);
+// The settings for a run of `method`; validates everything (InvalidArgument on bad values).
+sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method);
+// Runs a walk, measures the physics floor, writes <out>/<name>.csv; returns the metrics.
+sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettings& settings, const WalkOptions& o,
+                            const std::string& name);
+// Runs scripts/plot_walk.py on the output folder (if python3 with matplotlib is there).
+void plotFigures(const std::string& out);
+
+}  // namespace legik::cli

@@ -1,0 +1,54 @@
+// What a walk records on every controller tick, and the metrics computed from it.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace legik::sim {
+
+struct WalkSample {
+  double t = 0.0;                                   // s, gait time
+  Eigen::Vector3d cog_desired, cog;                 // world; desired z is the height reference
+  std::array<Eigen::Vector3d, 4> foot_desired, foot;  // world
+  std::array<bool, 4> stance{};                     // legs constrained on this tick
+  std::array<double, 4> contact_force{};            // N, normal force from the floor
+  int swing_leg = -1;
+  bool lift_off = false;                            // a 4→3 switch happened on this tick
+  Eigen::VectorXd joint_qdot;                       // q̇_r commanded (n)
+  Eigen::VectorXd torque;                           // τ sent (n)
+  bool saturated = false;                           // some |τ| hit its limit
+  double norm_E2 = 0.0, norm_E3 = 0.0;              // ‖E_2‖_F, ‖E_3‖_F (swing ticks)
+  double sigma_min_A = 0.0, sigma_min_B = 0.0, lambda = 0.0;
+  double constraint_residual = 0.0;
+  double stability_margin = 0.0;  // measured COG to the measured stance triangle (swing ticks)
+  Eigen::Vector3d base_position, base_rpy;
+};
+
+struct WalkMetrics {
+  std::string controller;
+  double lambda = 0.0;
+  double duration = 0.0;           // s of gait simulated
+  double distance = 0.0;           // m, base x travelled
+  double planned_distance = 0.0;   // m
+  bool fell = false;
+  double cog_rms = 0.0, cog_max = 0.0;              // m, COG xy tracking error
+  double min_stability_margin = 0.0;                // m, over swings
+  double lf_swing_z_rms = 0.0, lf_swing_z_max = 0.0;  // m, left-front swing foot z error
+  std::vector<double> switch_jumps;                 // rad/s: largest knee q̇ change at each 4→3 switch
+  double switch_jump_max = 0.0;
+  double median_knee_change = 0.0;                  // rad/s: median tick-to-tick change elsewhere
+  double switch_jump_ratio = 0.0;                   // switch_jump_max / median_knee_change
+  double mean_E = 0.0, max_E = 0.0;                 // ‖E‖_F of the method (E_2 for 2, E_3 for 3, 0 for 1)
+  double peak_joint_qdot = 0.0;                     // rad/s
+  double saturated_share = 0.0;                     // of ticks
+  double max_constraint_residual = 0.0;
+  double wall_time = 0.0, real_time_factor = 0.0;
+  double physics_floor_time = 0.0, floor_ratio = 0.0;  // MuJoCo alone replaying the torques
+};
+
+// `knee_joints`: joint indices of the knees (leg order); `method` 1, 2 or 3 selects which ‖E‖.
+WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<int, 4>& knee_joints, int method);
+
+}  // namespace legik::sim

@@ -1,0 +1,85 @@
+// LittleDog (or any described quadruped) walking in MuJoCo: the crawl gait gives references,
+// the QuadrupedController turns them into q̇_r at the control rate (500 Hz), q̇_r is integrated
+// into desired joint positions, and joint PD servos τ = K(q_d − q) + B(q̇_d − q̇), clamped to
+// the torque limits, drive the motors while MuJoCo steps the physics (1 ms). Contact switches
+// follow the gait, a touch-down being confirmed by the foot's contact force. Deterministic.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "legik/crawl_gait.hpp"
+#include "legik/quadruped_controller.hpp"
+#include "legik/sim/mjcf.hpp"
+#include "legik/sim/mujoco_robot.hpp"
+#include "legik/sim/walk_log.hpp"
+#include "legik/urdf/robot_description.hpp"
+
+namespace legik::sim {
+
+struct WalkSettings {
+  BalanceConfig controller;        // method and λ
+  TaskGains gains;
+  GaitParameters gait;             // from the description's defaults unless changed
+  double physics_dt = 0.001;       // s
+  double control_rate = 500.0;     // Hz; a multiple of the physics rate's divisor
+  double settle_time = 0.5;        // s of standing before the gait starts
+  double touchdown_force = 0.3;    // N: contact force confirming a touch-down
+  double touchdown_speed = 0.02;   // m/s: a late foot keeps descending at this speed
+  bool record_distortion = true;   // log ‖E_2‖_F, ‖E_3‖_F on swing ticks
+
+  // Defaults for a robot: its description's gait settings.
+  static WalkSettings forRobot(const RobotDescription& robot);
+  // Throws InvalidArgument on a bad value (NaN, non-positive rates, ...).
+  void validate() const;
+};
+
+class WalkSimulation {
+ public:
+  WalkSimulation(const RobotDescription& robot, const WalkSettings& settings);
+  ~WalkSimulation();
+
+  // Settles, then walks the gait to its end (or until the robot falls). Returns the metrics.
+  WalkMetrics run();
+  // Stepwise use (e.g. rendering): settle() once, then tick() until it returns false.
+  void settle();
+  bool tick();
+
+  const std::vector<WalkSample>& log() const { return log_; }
+  const Model& model() const { return model_; }
+  const RobotDescription& robot() const { return robot_; }
+  MujocoRobot& mujoco() { return *mujoco_; }
+  const CrawlGait& gait() const { return *gait_; }
+  double time() const { return t_; }
+
+  // The physics floor: the same scene stepped by MuJoCo alone, the logged torques replayed
+  // for the same number of steps. Returns its wall time in seconds.
+  double replayTorques() const;
+
+ private:
+  void servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample);
+  void record(const QuadrupedReferences& refs, const BalanceResult& result, WalkSample& s);
+  bool fallen() const;
+
+  RobotDescription robot_;
+  WalkSettings settings_;
+  Model model_;
+  std::array<int, 4> feet_{}, knees_{};
+  std::unique_ptr<MujocoRobot> mujoco_;
+  std::unique_ptr<QuadrupedController> controller_;
+  std::unique_ptr<CrawlGait> gait_;
+  Configuration q_;
+  Eigen::VectorXd v_, q_desired_, qdot_desired_, torque_, torque_limit_, forces_;
+  int substeps_ = 2;
+  double t_ = 0.0, end_time_ = 0.0, cog_height_ = 0.0, nominal_height_ = 0.0;
+  std::array<bool, 4> in_contact_{true, true, true, true};  // confirmed stance
+  int late_leg_ = -1;              // swing finished, touch-down not yet confirmed
+  Eigen::Vector3d late_target_ = Eigen::Vector3d::Zero();
+  double late_since_ = 0.0;
+  int previous_swing_ = -1;
+  Eigen::Vector3d swing_offset_ = Eigen::Vector3d::Zero();  // measured − planned at lift-off
+  std::vector<WalkSample> log_;
+  std::vector<Eigen::VectorXd> torques_;  // per control tick, for the replay
+};
+
+}  // namespace legik::sim

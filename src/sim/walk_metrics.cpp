@@ -1,0 +1,83 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "legik/sim/walk_log.hpp"
+
+namespace legik::sim {
+
+namespace {
+double median(std::vector<double> xs) {
+  if (xs.empty()) return 0.0;
+  std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+  return xs[xs.size() / 2];
+}
+}  // namespace
+
+WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<int, 4>& knees, int method) {
+  WalkMetrics m;
+  if (log.empty()) return m;
+  m.duration = log.back().t - log.front().t;
+  m.distance = log.back().base_position.x() - log.front().base_position.x();
+  double cog_sq = 0.0, lf_sq = 0.0, e_sum = 0.0;
+  int lf_n = 0, e_n = 0, saturated = 0;
+  m.min_stability_margin = std::numeric_limits<double>::infinity();
+  std::vector<double> knee_changes;
+  // Ticks within ±2 of a 4→3 switch belong to that switch; the rest are "elsewhere".
+  std::vector<bool> near_switch(log.size(), false);
+  for (size_t i = 0; i < log.size(); ++i)
+    if (log[i].lift_off)
+      for (size_t k = (i >= 2 ? i - 2 : 0); k <= std::min(log.size() - 1, i + 2); ++k) near_switch[k] = true;
+
+  for (size_t i = 0; i < log.size(); ++i) {
+    const WalkSample& s = log[i];
+    const double e = (s.cog_desired.head<2>() - s.cog.head<2>()).norm();
+    cog_sq += e * e;
+    m.cog_max = std::max(m.cog_max, e);
+    if (s.swing_leg >= 0) {
+      m.min_stability_margin = std::min(m.min_stability_margin, s.stability_margin);
+      const double E = method == 1 ? 0.0 : method == 2 ? s.norm_E2 : s.norm_E3;
+      e_sum += E;
+      ++e_n;
+      m.max_E = std::max(m.max_E, E);
+    }
+    if (s.swing_leg == 0) {
+      const double ez = std::abs(s.foot_desired[0].z() - s.foot[0].z());
+      lf_sq += ez * ez;
+      ++lf_n;
+      m.lf_swing_z_max = std::max(m.lf_swing_z_max, ez);
+    }
+    m.peak_joint_qdot = std::max(m.peak_joint_qdot, s.joint_qdot.cwiseAbs().maxCoeff());
+    saturated += s.saturated ? 1 : 0;
+    m.max_constraint_residual = std::max(m.max_constraint_residual, s.constraint_residual);
+    if (i > 0) {
+      double change = 0.0;
+      for (int knee : knees)
+        if (knee >= 0) change = std::max(change, std::abs(s.joint_qdot[knee] - log[i - 1].joint_qdot[knee]));
+      if (s.lift_off) {
+        // The switch's jump: the largest knee change over the ticks around the switch.
+        double jump = 0.0;
+        for (size_t k = i; k <= std::min(log.size() - 1, i + 2); ++k)
+          for (int knee : knees)
+            if (knee >= 0) jump = std::max(jump, std::abs(log[k].joint_qdot[knee] - log[k - 1].joint_qdot[knee]));
+        m.switch_jumps.push_back(jump);
+        m.switch_jump_max = std::max(m.switch_jump_max, jump);
+      } else if (!near_switch[i]) {
+        knee_changes.push_back(change);
+      }
+    }
+    if (s.base_position.z() < 0.5 * log.front().base_position.z() || std::abs(s.base_rpy.x()) > 0.6 ||
+        std::abs(s.base_rpy.y()) > 0.6)
+      m.fell = true;
+  }
+  m.cog_rms = std::sqrt(cog_sq / log.size());
+  m.lf_swing_z_rms = lf_n ? std::sqrt(lf_sq / lf_n) : 0.0;
+  m.mean_E = e_n ? e_sum / e_n : 0.0;
+  if (!std::isfinite(m.min_stability_margin)) m.min_stability_margin = 0.0;
+  m.saturated_share = static_cast<double>(saturated) / log.size();
+  m.median_knee_change = median(knee_changes);
+  m.switch_jump_ratio = m.median_knee_change > 0 ? m.switch_jump_max / m.median_knee_change : 0.0;
+  return m;
+}
+
+}  // namespace legik::sim

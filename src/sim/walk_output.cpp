@@ -1,0 +1,131 @@
+#include "legik/sim/walk_output.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "legik/error.hpp"
+
+namespace legik::sim {
+
+namespace {
+const char* kLegs[4] = {"fl", "fr", "hl", "hr"};
+
+std::ofstream openOrThrow(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InvalidArgument("cannot write " + path);
+  return out;
+}
+}  // namespace
+
+void writeCsv(const std::string& path, const std::vector<WalkSample>& log, const std::vector<std::string>& joints) {
+  std::ofstream out = openOrThrow(path);
+  out << "t,cog_x_d,cog_y_d,cog_z_d,cog_x,cog_y,cog_z";
+  for (const char* l : kLegs)
+    out << "," << l << "_x_d," << l << "_y_d," << l << "_z_d," << l << "_x," << l << "_y," << l << "_z," << l
+        << "_stance," << l << "_force";
+  out << ",swing_leg,lift_off";
+  for (const std::string& j : joints) out << ",qdot_" << j;
+  for (const std::string& j : joints) out << ",tau_" << j;
+  out << ",saturated,E2,E3,sigma_min_A,sigma_min_B,lambda,constraint_residual,stability_margin,base_x,base_y,base_z,roll,pitch,yaw\n";
+  char buf[64];
+  auto put = [&](double x) {
+    std::snprintf(buf, sizeof buf, ",%.9g", x);
+    out << buf;
+  };
+  for (const WalkSample& s : log) {
+    std::snprintf(buf, sizeof buf, "%.4f", s.t);
+    out << buf;
+    for (int k = 0; k < 3; ++k) put(s.cog_desired[k]);
+    for (int k = 0; k < 3; ++k) put(s.cog[k]);
+    for (int leg = 0; leg < 4; ++leg) {
+      for (int k = 0; k < 3; ++k) put(s.foot_desired[leg][k]);
+      for (int k = 0; k < 3; ++k) put(s.foot[leg][k]);
+      out << "," << (s.stance[leg] ? 1 : 0);
+      put(s.contact_force[leg]);
+    }
+    out << "," << s.swing_leg << "," << (s.lift_off ? 1 : 0);
+    for (int j = 0; j < s.joint_qdot.size(); ++j) put(s.joint_qdot[j]);
+    for (int j = 0; j < s.torque.size(); ++j) put(s.torque[j]);
+    out << "," << (s.saturated ? 1 : 0);
+    for (double x : {s.norm_E2, s.norm_E3, s.sigma_min_A, s.sigma_min_B, s.lambda, s.constraint_residual, s.stability_margin})
+      put(x);
+    for (int k = 0; k < 3; ++k) put(s.base_position[k]);
+    for (int k = 0; k < 3; ++k) put(s.base_rpy[k]);
+    out << "\n";
+  }
+}
+
+void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& runs) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const WalkMetrics& m : runs) {
+    j.push_back({{"controller", m.controller},
+                 {"lambda", m.lambda},
+                 {"duration_s", m.duration},
+                 {"distance_m", m.distance},
+                 {"planned_distance_m", m.planned_distance},
+                 {"fell", m.fell},
+                 {"cog_xy_rms_m", m.cog_rms},
+                 {"cog_xy_max_m", m.cog_max},
+                 {"min_stability_margin_m", m.min_stability_margin},
+                 {"lf_swing_z_rms_m", m.lf_swing_z_rms},
+                 {"lf_swing_z_max_m", m.lf_swing_z_max},
+                 {"switch_knee_jumps_rad_s", m.switch_jumps},
+                 {"switch_knee_jump_max_rad_s", m.switch_jump_max},
+                 {"median_knee_change_rad_s", m.median_knee_change},
+                 {"switch_jump_ratio", m.switch_jump_ratio},
+                 {"mean_E_fro", m.mean_E},
+                 {"max_E_fro", m.max_E},
+                 {"peak_joint_qdot_rad_s", m.peak_joint_qdot},
+                 {"saturated_tick_share", m.saturated_share},
+                 {"max_constraint_residual", m.max_constraint_residual},
+                 {"wall_time_s", m.wall_time},
+                 {"real_time_factor", m.real_time_factor},
+                 {"physics_floor_s", m.physics_floor_time},
+                 {"wall_over_physics_floor", m.floor_ratio}});
+  }
+  std::ofstream out = openOrThrow(path);
+  out << j.dump(2) << "\n";
+}
+
+void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
+  struct Row {
+    const char* name;
+    std::function<std::string(const WalkMetrics&)> value;
+  };
+  auto fixed = [](double x, int digits) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+    return std::string(buf);
+  };
+  const std::vector<Row> rows = {
+      {"lambda", [&](const WalkMetrics& m) { return fixed(m.lambda, 3); }},
+      {"walked [m] / planned", [&](const WalkMetrics& m) { return fixed(m.distance, 3) + " / " + fixed(m.planned_distance, 2); }},
+      {"fell", [](const WalkMetrics& m) { return std::string(m.fell ? "YES" : "no"); }},
+      {"COG xy error rms / max [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.cog_rms, 2) + " / " + fixed(1e3 * m.cog_max, 2); }},
+      {"min stability margin [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.min_stability_margin, 1); }},
+      {"LF swing z error rms / max [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.lf_swing_z_rms, 2) + " / " + fixed(1e3 * m.lf_swing_z_max, 2); }},
+      {"4->3 knee jump max [rad/s]", [&](const WalkMetrics& m) { return fixed(m.switch_jump_max, 4); }},
+      {"  / median change elsewhere", [&](const WalkMetrics& m) { return fixed(m.switch_jump_ratio, 1) + "x"; }},
+      {"||E||_F mean / max (swings)", [&](const WalkMetrics& m) { return fixed(m.mean_E, 3) + " / " + fixed(m.max_E, 3); }},
+      {"peak |qdot_r| [rad/s]", [&](const WalkMetrics& m) { return fixed(m.peak_joint_qdot, 2); }},
+      {"saturated ticks [%]", [&](const WalkMetrics& m) { return fixed(100 * m.saturated_share, 2); }},
+      {"max ||J_stance qdot||", [&](const WalkMetrics& m) { return fixed(m.max_constraint_residual, 12); }},
+      {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},
+      {"wall / physics floor", [&](const WalkMetrics& m) { return m.floor_ratio > 0 ? fixed(m.floor_ratio, 2) : std::string("-"); }},
+  };
+  const int label = 34, col = 22;
+  out << std::left << std::setw(label) << "controller";
+  for (const WalkMetrics& m : runs) out << std::right << std::setw(col) << m.controller;
+  out << "\n" << std::string(label + col * runs.size(), '-') << "\n";
+  for (const Row& r : rows) {
+    out << std::left << std::setw(label) << r.name;
+    for (const WalkMetrics& m : runs) out << std::right << std::setw(col) << r.value(m);
+    out << "\n";
+  }
+}
+
+}  // namespace legik::sim

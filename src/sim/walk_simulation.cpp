@@ -1,0 +1,246 @@
+#include "legik/sim/walk_simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "legik/error.hpp"
+#include "legik/support_polygon.hpp"
+
+namespace legik::sim {
+
+namespace {
+
+Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+}
+
+void requireFinitePositive(double x, const char* what) {
+  if (!std::isfinite(x) || x <= 0) throw InvalidArgument(std::string("walk: ") + what + " must be finite and > 0, got " + std::to_string(x));
+}
+
+}  // namespace
+
+WalkSettings WalkSettings::forRobot(const RobotDescription& robot) {
+  WalkSettings s;
+  s.gait.period = robot.gait.period;
+  s.gait.stride = robot.gait.stride;
+  s.gait.lift_height = robot.gait.lift;
+  s.gait.stability_margin = robot.gait.margin;
+  if (robot.gait.swing_order.size() == 4)
+    for (int k = 0; k < 4; ++k) s.gait.swing_order[k] = robot.gait.swing_order[k];
+  return s;
+}
+
+void WalkSettings::validate() const {
+  requireFinitePositive(physics_dt, "physics_dt");
+  requireFinitePositive(control_rate, "control rate");
+  requireFinitePositive(touchdown_force, "touch-down force");
+  requireFinitePositive(touchdown_speed, "touch-down speed");
+  if (!std::isfinite(settle_time) || settle_time < 0) throw InvalidArgument("walk: settle time must be finite and >= 0");
+  const double substeps = 1.0 / (control_rate * physics_dt);
+  if (std::abs(substeps - std::round(substeps)) > 1e-9 || std::round(substeps) < 1)
+    throw InvalidArgument("walk: the control period must be a whole number of physics steps");
+  for (double g : {gains.cog_xy, gains.swing, gains.cog_height, gains.orientation})
+    if (!std::isfinite(g) || g < 0) throw InvalidArgument("walk: task gains must be finite and >= 0");
+  legik::validate(gait);
+}
+
+WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings& settings)
+    : robot_(robot), settings_(settings), model_(robot.buildModel()) {
+  settings_.validate();
+  if (robot_.legs.size() != 4) throw InvalidArgument(robot_.source + ": the crawl gait needs exactly four legs");
+  const std::vector<int> feet = robot_.footFrames(model_);
+  for (int leg = 0; leg < 4; ++leg) {
+    feet_[leg] = feet[leg];
+    knees_[leg] = robot_.legs[leg].knee_joint.empty() ? -1 : model_.jointIndex(robot_.legs[leg].knee_joint);
+  }
+  SceneOptions scene;
+  scene.timestep = settings_.physics_dt;
+  mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
+  controller_ = std::make_unique<QuadrupedController>(model_, feet_, settings_.controller, settings_.gains);
+  controller_->setComputeDistortion(settings_.record_distortion);
+  substeps_ = static_cast<int>(std::lround(1.0 / (settings_.control_rate * settings_.physics_dt)));
+  q_ = Configuration::neutral(model_);
+  const int n = model_.jointCount();
+  v_ = Eigen::VectorXd::Zero(model_.velocityCount());
+  q_desired_ = robot_.stanceJoints(model_);
+  qdot_desired_ = Eigen::VectorXd::Zero(n);
+  torque_ = Eigen::VectorXd::Zero(n);
+  torque_limit_ = robot_.torqueLimits(model_);
+  forces_ = Eigen::VectorXd::Zero(4);
+}
+
+WalkSimulation::~WalkSimulation() = default;
+
+void WalkSimulation::servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample) {
+  const int n = model_.jointCount();
+  mujoco_->readConfiguration(q_);
+  mujoco_->readVelocity(v_);
+  torque_ = robot_.servo.kp * (q_desired - q_.joints) + robot_.servo.kd * (qdot_desired - v_.head(n));
+  bool saturated = false;
+  for (int j = 0; j < n; ++j) {
+    if (std::abs(torque_[j]) >= torque_limit_[j]) saturated = true;
+    torque_[j] = std::clamp(torque_[j], -torque_limit_[j], torque_limit_[j]);
+  }
+  mujoco_->setTorques(torque_);
+  torques_.push_back(torque_);
+  for (int k = 0; k < substeps_; ++k) mj_step(mujoco_->mjModelPtr(), mujoco_->mjDataPtr());
+  if (sample) {
+    sample->torque = torque_;
+    sample->saturated = saturated;
+  }
+}
+
+void WalkSimulation::settle() {
+  mjModel* m = mujoco_->mjModelPtr();
+  mjData* d = mujoco_->mjDataPtr();
+  mj_resetDataKeyframe(m, d, 0);
+  mj_forward(m, d);
+  nominal_height_ = d->qpos[2];
+  const int ticks = static_cast<int>(std::lround(settings_.settle_time * settings_.control_rate));
+  for (int i = 0; i < ticks; ++i) servo(q_desired_, qdot_desired_, nullptr);
+  mujoco_->readConfiguration(q_);
+  controller_->setConfiguration(q_);
+  FootPositions feet;
+  for (int leg = 0; leg < 4; ++leg) feet[leg] = controller_->footPosition(leg);
+  gait_ = std::make_unique<CrawlGait>(settings_.gait, feet, controller_->cog().head<2>());
+  cog_height_ = controller_->cog().z();
+  end_time_ = gait_->schedule().endTime() + 0.5;
+  t_ = 0.0;
+  log_.reserve(static_cast<size_t>((end_time_ + 1) * settings_.control_rate));
+}
+
+bool WalkSimulation::fallen() const {
+  const Eigen::Vector3d rpy = rollPitchYaw(q_.base_orientation);
+  return q_.base_position.z() < 0.5 * nominal_height_ || std::abs(rpy.x()) > 0.6 || std::abs(rpy.y()) > 0.6;
+}
+
+bool WalkSimulation::tick() {
+  if (!gait_) settle();
+  if (t_ >= end_time_ || fallen()) return false;
+  const double dt = 1.0 / settings_.control_rate;
+
+  mujoco_->readConfiguration(q_);
+  controller_->setConfiguration(q_);
+  FootPositions feet;
+  for (int leg = 0; leg < 4; ++leg) feet[leg] = controller_->footPosition(leg);
+  gait_->update(t_, feet);
+  const GaitPhase phase = gait_->phase(t_);
+  mujoco_->footNormalForces(forces_);
+
+  QuadrupedReferences refs;
+  refs.stance = phase.stance;
+  refs.swing_leg = phase.kind == PhaseKind::Swing ? phase.swing_leg : -1;
+  if (refs.swing_leg >= 0) refs.swing = gait_->foot(refs.swing_leg, t_);
+  // A swing that ended without touching down: the leg stays unconstrained and keeps
+  // descending slowly until its contact force confirms the touch-down (or the next swing).
+  if (previous_swing_ >= 0 && refs.swing_leg != previous_swing_ && forces_[previous_swing_] < settings_.touchdown_force) {
+    late_leg_ = previous_swing_;
+    late_target_ = gait_->foot(late_leg_, t_).position;
+    late_since_ = t_;
+  }
+  if (late_leg_ >= 0) {
+    if (forces_[late_leg_] >= settings_.touchdown_force || refs.swing_leg >= 0) {
+      late_leg_ = -1;
+    } else {
+      refs.stance[late_leg_] = false;
+      refs.swing_leg = late_leg_;
+      refs.swing.position = late_target_ - Eigen::Vector3d::UnitZ() * settings_.touchdown_speed * (t_ - late_since_);
+      refs.swing.velocity = -settings_.touchdown_speed * Eigen::Vector3d::UnitZ();
+      refs.swing.acceleration.setZero();
+    }
+  }
+  refs.cog = gait_->cog(t_);
+  refs.cog_height = cog_height_;
+  const bool lift_off = phase.kind == PhaseKind::Swing && phase.swing_leg != previous_swing_;
+  if (phase.kind == PhaseKind::Swing) {
+    // The swing spline starts at the planned foothold; the foot's sphere has rolled a little
+    // since. Blending the measured offset out with a minimum-jerk profile makes the swing
+    // task start exactly where the foot is, so (24) asks for no jump at the 4→3 switch.
+    if (lift_off) swing_offset_ = controller_->footPosition(phase.swing_leg) - refs.swing.position;
+    const ScalarProfile blend = minimumJerk(phase.progress);
+    const double duration = phase.end - phase.start;
+    refs.swing.position += (1.0 - blend.value) * swing_offset_;
+    refs.swing.velocity -= (blend.first / duration) * swing_offset_;
+  }
+  previous_swing_ = phase.kind == PhaseKind::Swing ? phase.swing_leg : -1;
+
+  const BalanceResult& result = controller_->solve(refs);
+  q_desired_ += dt * result.joint_qdot;
+  qdot_desired_ = result.joint_qdot;
+
+  log_.emplace_back();
+  WalkSample& s = log_.back();
+  s.lift_off = lift_off;
+  record(refs, result, s);
+  servo(q_desired_, qdot_desired_, &s);
+  t_ += dt;
+  return true;
+}
+
+void WalkSimulation::record(const QuadrupedReferences& refs, const BalanceResult& result, WalkSample& s) {
+  s.t = t_;
+  s.cog = controller_->cog();
+  s.cog_desired << refs.cog.position, refs.cog_height;
+  for (int leg = 0; leg < 4; ++leg) {
+    s.foot[leg] = controller_->footPosition(leg);
+    s.foot_desired[leg] = leg == refs.swing_leg ? refs.swing.position : gait_->foot(leg, t_).position;
+    s.stance[leg] = refs.stance[leg] && leg != refs.swing_leg;
+    s.contact_force[leg] = forces_[leg];
+  }
+  s.swing_leg = refs.swing_leg;
+  s.joint_qdot = result.joint_qdot;
+  s.sigma_min_A = result.sigma_min_A;
+  s.sigma_min_B = result.sigma_min_B;
+  s.lambda = result.lambda;
+  s.constraint_residual = result.constraint_residual;
+  s.norm_E2 = controller_->distortion().norm_E2;
+  s.norm_E3 = controller_->distortion().norm_E3;
+  if (refs.swing_leg >= 0) {
+    Triangle2d tri;
+    int k = 0;
+    for (int leg = 0; leg < 4 && k < 3; ++leg)
+      if (leg != refs.swing_leg) tri[k++] = s.foot[leg].head<2>();
+    s.stability_margin = stabilityMargin(tri, s.cog.head<2>());
+  }
+  s.base_position = q_.base_position;
+  s.base_rpy = rollPitchYaw(q_.base_orientation);
+}
+
+WalkMetrics WalkSimulation::run() {
+  const auto start = std::chrono::steady_clock::now();
+  settle();
+  while (tick()) {
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int method = settings_.controller.method == BalanceMethod::Method1 ? 1
+                   : settings_.controller.method == BalanceMethod::Method2 ? 2 : 3;
+  WalkMetrics metrics = computeMetrics(log_, knees_, method);
+  metrics.controller = toString(settings_.controller.method);
+  metrics.lambda = method == 1 ? 0.0 : settings_.controller.lambda;
+  metrics.fell = fallen() || metrics.fell;
+  metrics.planned_distance = gait_->plannedForwardDistance(settings_.gait.cycles);
+  metrics.wall_time = wall;
+  metrics.real_time_factor = (settings_.settle_time + t_) / wall;
+  return metrics;
+}
+
+double WalkSimulation::replayTorques() const {
+  const mjModel* m = mujoco_->mjModelPtr();
+  mjData* d = mj_makeData(m);
+  mj_resetDataKeyframe(m, d, 0);
+  const int n = model_.jointCount();
+  std::vector<int> actuator(n);
+  for (int j = 0; j < n; ++j) actuator[j] = mj_name2id(m, mjOBJ_ACTUATOR, model_.jointName(j).c_str());
+  const auto start = std::chrono::steady_clock::now();
+  for (const Eigen::VectorXd& tau : torques_) {
+    for (int j = 0; j < n; ++j) d->ctrl[actuator[j]] = tau[j];
+    for (int k = 0; k < substeps_; ++k) mj_step(m, d);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  mj_deleteData(d);
+  return wall;
+}
+
+}  // namespace legik::sim
