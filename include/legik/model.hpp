@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -50,6 +51,41 @@ struct Frame {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 };
 
+namespace detail {
+
+// Internal (not API): the few numbers per body that the kinematics' hot loops read, packed
+// without Body's strings and limits so that a whole model fits in a handful of cache lines
+// and the loops need no lookups into side tables. Copies of Body's fields plus the derived
+// fast-path facts; written once by ModelBuilder.
+struct KinematicBody {
+  Eigen::Matrix3d origin_rotation;
+  Eigen::Vector3d origin_translation;
+  Eigen::Vector3d axis;
+  Eigen::Vector3d com;
+  double mass;
+  double subtree_mass;
+  int parent;              // -1 for the base
+  std::int8_t axis_kind;   // 0/1/2 when the axis is the body's x/y/z axis, else -1
+  bool revolute;           // else prismatic
+  bool origin_identity;    // origin_rotation is the identity
+};
+
+// How a frame sits on its body, so that forwardKinematics does only the work needed.
+enum class FramePlacement : std::uint8_t {
+  BodyFrame,    // identity placement: copy the body's placement
+  Translated,   // identity rotation: copy the rotation, offset the position
+  General,      // rotation and translation
+};
+
+struct KinematicFrame {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d translation;
+  int body;
+  FramePlacement placement;
+};
+
+}  // namespace detail
+
 class Model {
  public:
   // Number of actuated joints n, of velocity coordinates n + 6, of bodies n + 1.
@@ -84,10 +120,17 @@ class Model {
 
   // Derived at build time for the kinematics' fast paths: the joint axis as 0/1/2 when it is
   // the body's x/y/z axis (else -1), and whether the joint origin has no rotation.
-  int axisKind(int b) const { return axis_kind_[b]; }
-  bool originIsIdentity(int b) const { return origin_identity_[b]; }
+  int axisKind(int b) const { return kinematic_bodies_[b].axis_kind; }
+  bool originIsIdentity(int b) const { return kinematic_bodies_[b].origin_identity; }
   // Whether frame f coincides with its body's frame (identity placement).
-  bool frameIsBodyFrame(int f) const { return frame_is_body_[f]; }
+  bool frameIsBodyFrame(int f) const {
+    return kinematic_frames_[f].placement == detail::FramePlacement::BodyFrame;
+  }
+
+  // Internal, for the kinematics (kinematics.cpp): the packed per-body / per-frame arrays,
+  // bodyCount() and frameCount() long.
+  const detail::KinematicBody* kinematicBodies() const { return kinematic_bodies_.data(); }
+  const detail::KinematicFrame* kinematicFrames() const { return kinematic_frames_.data(); }
 
  private:
   friend class ModelBuilder;
@@ -95,9 +138,8 @@ class Model {
   std::vector<Body> bodies_;
   std::vector<Frame> frames_;
   std::vector<double> subtree_mass_;
-  std::vector<int> axis_kind_;
-  std::vector<bool> origin_identity_;
-  std::vector<bool> frame_is_body_;
+  std::vector<detail::KinematicBody> kinematic_bodies_;
+  std::vector<detail::KinematicFrame> kinematic_frames_;
   double total_mass_ = 0.0;
 };
 

@@ -223,24 +223,34 @@ Model ModelBuilder::build() const {
     model.frames_.push_back({F.name, model.frames_[model.frameIndex(F.link)].body, X.R, X.t});
   }
 
-  // --- fast-path facts
-  for (const Body& b : model.bodies_) {
-    int kind = -1;
-    for (int k = 0; k < 3; ++k)
-      if ((b.axis - Eigen::Vector3d::Unit(k)).norm() < 1e-15) kind = k;
-    model.axis_kind_.push_back(kind);
-    model.origin_identity_.push_back((b.origin_rotation - Eigen::Matrix3d::Identity()).norm() < 1e-15);
-  }
-
-  for (const Frame& f : model.frames_)
-    model.frame_is_body_.push_back(f.translation.isZero(0.0) && f.rotation.isIdentity(0.0));
-
   // --- masses
   model.subtree_mass_.assign(model.bodies_.size(), 0.0);
   for (int b = model.bodyCount() - 1; b >= 0; --b) {
     model.subtree_mass_[b] += model.bodies_[b].mass;
     if (b > 0) model.subtree_mass_[model.bodies_[b].parent] += model.subtree_mass_[b];
   }
+
+  // --- the packed copies the kinematics iterate over, with their fast-path facts
+  for (int i = 0; i < model.bodyCount(); ++i) {
+    const Body& b = model.bodies_[i];
+    std::int8_t kind = -1;
+    for (int k = 0; k < 3; ++k)
+      if ((b.axis - Eigen::Vector3d::Unit(k)).norm() < 1e-15) kind = static_cast<std::int8_t>(k);
+    model.kinematic_bodies_.push_back({b.origin_rotation, b.origin_translation, b.axis, b.com, b.mass,
+                                       model.subtree_mass_[i], b.parent, kind,
+                                       b.joint_type == JointType::Revolute,
+                                       (b.origin_rotation - Eigen::Matrix3d::Identity()).norm() < 1e-15});
+  }
+  for (const Frame& f : model.frames_) {
+    // Exact tests: a frame only takes a shortcut when skipping the product changes nothing.
+    const bool identity_rotation = f.rotation.isIdentity(0.0);
+    const detail::FramePlacement placement =
+        !identity_rotation                 ? detail::FramePlacement::General
+        : f.translation.isZero(0.0)        ? detail::FramePlacement::BodyFrame
+                                           : detail::FramePlacement::Translated;
+    model.kinematic_frames_.push_back({f.rotation, f.translation, f.body, placement});
+  }
+
   model.total_mass_ = model.subtree_mass_[0];
   if (!(model.total_mass_ > 0.0)) fail("total mass is " + std::to_string(model.total_mass_) + ", it must be positive");
   return model;
