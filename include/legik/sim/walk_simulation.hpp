@@ -60,6 +60,7 @@ class WalkSimulation {
   void servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample);
   void record(const QuadrupedReferences& refs, const BalanceResult& result, WalkSample& s);
   bool fallen() const;
+  void checkReach() const;
 
   RobotDescription robot_;
   WalkSettings settings_;

@@ -1,0 +1,114 @@
+// Short LittleDog walks in MuJoCo, one per controller: the paper's claims as assertions.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "legik/error.hpp"
+#include "legik/sim/walk_simulation.hpp"
+
+namespace legik::sim {
+namespace {
+
+const std::string kLittleDog = std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json";
+
+struct WalkRun {
+  WalkMetrics metrics;
+  std::vector<WalkSample> log;
+};
+
+// One gait cycle per controller, computed once for all tests.
+const WalkRun& walk(BalanceMethod method, double lambda = 0.05) {
+  static std::map<std::pair<int, double>, WalkRun> runs;
+  const auto key = std::make_pair(static_cast<int>(method), lambda);
+  auto it = runs.find(key);
+  if (it != runs.end()) return it->second;
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  WalkSettings settings = WalkSettings::forRobot(robot);
+  settings.gait.cycles = 1;
+  settings.controller.method = method;
+  settings.controller.lambda = lambda;
+  WalkSimulation sim(robot, settings);
+  WalkRun run{sim.run(), sim.log()};
+  return runs.emplace(key, std::move(run)).first->second;
+}
+
+class EveryController : public ::testing::TestWithParam<BalanceMethod> {};
+
+TEST_P(EveryController, WalksOneCycleWithoutFallingAndKeepsTheCogInTheSupportTriangle) {
+  const WalkMetrics& m = walk(GetParam()).metrics;
+  EXPECT_FALSE(m.fell);
+  EXPECT_GT(m.min_stability_margin, 0.0) << "COG left the support triangle during a swing";
+  EXPECT_LT(m.max_constraint_residual, 1e-9);
+  EXPECT_LT(m.cog_rms, 0.005);
+  // Method 2 tracks the swing foot so poorly (paper, Fig. 3) that its feet barely advance;
+  // the other controllers must cover at least half the planned distance.
+  if (GetParam() != BalanceMethod::Method2) EXPECT_GT(m.distance, 0.5 * m.planned_distance);
+  else EXPECT_GT(m.distance, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Controllers, EveryController,
+                         ::testing::Values(BalanceMethod::Method1, BalanceMethod::Method2, BalanceMethod::Method3,
+                                           BalanceMethod::AdaptiveMethod3),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
+TEST(WalkClaims, Method1TracksTheSwingFootBestAndMethod2Worst) {
+  const double m1 = walk(BalanceMethod::Method1).metrics.lf_swing_z_rms;
+  const double m2 = walk(BalanceMethod::Method2).metrics.lf_swing_z_rms;
+  const double m3 = walk(BalanceMethod::Method3).metrics.lf_swing_z_rms;
+  EXPECT_LT(m1, m3);
+  EXPECT_LT(m3, m2);
+}
+
+TEST(WalkClaims, Method2JumpsAtTheFourToThreeSwitchMoreThanMethod3) {
+  const WalkMetrics& m2 = walk(BalanceMethod::Method2).metrics;
+  const WalkMetrics& m3 = walk(BalanceMethod::Method3).metrics;
+  ASSERT_FALSE(m2.switch_jumps.empty());
+  // Relative to each run's own tick-to-tick knee-velocity changes away from switches.
+  EXPECT_GT(m2.switch_jump_ratio, m3.switch_jump_ratio);
+}
+
+TEST(WalkClaims, SwingDistortionOfMethod3IsBelowMethod2AndShrinksWithLambda) {
+  const WalkRun& r = walk(BalanceMethod::Method3);
+  int swing_ticks = 0;
+  for (const WalkSample& s : r.log) {
+    if (s.swing_leg < 0) continue;
+    ++swing_ticks;
+    EXPECT_LT(s.norm_E3, s.norm_E2) << "t = " << s.t;
+  }
+  EXPECT_GT(swing_ticks, 100);
+  EXPECT_LT(walk(BalanceMethod::Method3, 0.01).metrics.mean_E, walk(BalanceMethod::Method3, 0.05).metrics.mean_E);
+}
+
+TEST(WalkSimulation, IsDeterministic) {
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  WalkSettings settings = WalkSettings::forRobot(robot);
+  settings.gait.cycles = 1;
+  std::vector<std::vector<WalkSample>> logs;
+  for (int k = 0; k < 2; ++k) {
+    WalkSimulation sim(robot, settings);
+    sim.run();
+    logs.push_back(sim.log());
+  }
+  ASSERT_EQ(logs[0].size(), logs[1].size());
+  for (size_t i = 0; i < logs[0].size(); ++i) {
+    ASSERT_EQ(logs[0][i].joint_qdot, logs[1][i].joint_qdot) << "tick " << i;  // bit for bit
+    ASSERT_EQ(logs[0][i].torque, logs[1][i].torque) << "tick " << i;
+    ASSERT_EQ(logs[0][i].base_position, logs[1][i].base_position) << "tick " << i;
+  }
+}
+
+TEST(WalkSimulation, RejectsImpossibleSettings) {
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  WalkSettings settings = WalkSettings::forRobot(robot);
+  settings.gait.stride = 0.4;
+  EXPECT_THROW({ WalkSimulation rejected(robot, settings); }, InvalidArgument);
+  settings = WalkSettings::forRobot(robot);
+  settings.control_rate = 300;  // not a whole number of 1 ms steps
+  EXPECT_THROW({ WalkSimulation rejected(robot, settings); }, InvalidArgument);
+  settings = WalkSettings::forRobot(robot);
+  settings.gains.swing = std::nan("");
+  EXPECT_THROW({ WalkSimulation rejected(robot, settings); }, InvalidArgument);
+}
+
+}  // namespace
+}  // namespace legik::sim
