@@ -81,6 +81,7 @@ void plotFigures(const std::string& out) {
     std::cerr << "legik: figures skipped (needs /usr/bin/python3 with matplotlib and " << script << ")\n";
     return;
   }
+  std::cout.flush();
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "'";
   if (std::system(cmd.c_str()) != 0) std::cerr << "legik: plotting failed: " << cmd << "\n";
 }
