@@ -1,0 +1,191 @@
+// One "controller tick" for LittleDog: QuadrupedController::update(configuration, references),
+// i.e. the kinematics at the measured configuration (placements, 4 foot Jacobians, COG and COG
+// Jacobian), the task Jacobians and law (24), and the prioritized solve.
+//
+//   BM_Tick/<method>/<legs>   methods 1, 2, 3 and adaptive 3; 4-leg stance, and 3-leg stance
+//                             with leg 0 swinging.
+//   BM_ReferenceMethod3/<legs>  the same tick with the same kinematics and task matrices, solved
+//                             by legik::reference::method3 (dynamic matrices, JacobiSVD, equation
+//                             (23) literally): the baseline the fast controller is measured against.
+//
+// 64 perturbed stance configurations are cycled (base level ±0.05 rad roll/pitch at height
+// ~0.14 m, joints ±0.1 rad around the stance posture); the COG and swing references are slightly
+// off the current COG and foot, so every task has a nonzero velocity.
+// scripts/bench_report.py build-ctl/bench/controller_bench --repetitions 10
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "legik/kinematics.hpp"
+#include "legik/quadruped_controller.hpp"
+#include "legik/reference_method3.hpp"
+#include "legik/urdf/robot_description.hpp"
+
+namespace {
+
+using namespace legik;
+
+constexpr int kConfigurations = 64;
+
+struct LittleDog {
+  RobotDescription robot = RobotDescription::load(std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json");
+  Model model = robot.buildModel();
+  std::array<int, 4> feet{};
+  std::vector<Configuration> configurations;
+  // Per configuration and stance (index 0: four legs, 1: three legs, leg 0 swinging).
+  std::array<std::vector<QuadrupedReferences>, 2> references;
+
+  LittleDog() {
+    const std::vector<int> f = robot.footFrames(model);
+    for (int leg = 0; leg < 4; ++leg) feet[leg] = f[leg];
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Eigen::VectorXd stance = robot.stanceJoints(model);
+    Data data(model);
+    for (int i = 0; i < kConfigurations; ++i) {
+      Configuration q = Configuration::neutral(model);
+      q.joints = stance;  // an explicit loop: NullaryExpr may call a stateful functor out of order
+      for (int j = 0; j < model.jointCount(); ++j) q.joints[j] += 0.1 * u(rng);
+      q.base_position = Eigen::Vector3d(0.01 * u(rng), 0.01 * u(rng), 0.14 + 0.005 * u(rng));
+      q.base_orientation = Eigen::AngleAxisd(0.05 * u(rng), Eigen::Vector3d::UnitX()) *
+                           Eigen::AngleAxisd(0.05 * u(rng), Eigen::Vector3d::UnitY());
+      configurations.push_back(q);
+
+      forwardKinematics(model, data, q);
+      centerOfGravity(model, data);
+      QuadrupedReferences four;
+      four.cog.position = data.cog.head<2>() + Eigen::Vector2d(0.005, -0.003);
+      four.cog.velocity = Eigen::Vector2d(0.01, 0.0);
+      four.cog_height = data.cog.z() + 0.002;
+      QuadrupedReferences three = four;
+      three.stance[0] = false;
+      three.swing_leg = 0;
+      three.swing.position = data.frame_position[feet[0]] + Eigen::Vector3d(0.004, 0.0, 0.006);
+      three.swing.velocity = Eigen::Vector3d(0.05, 0.0, 0.1);
+      references[0].push_back(four);
+      references[1].push_back(three);
+    }
+  }
+};
+
+const LittleDog& littleDog() {
+  static const LittleDog dog;
+  return dog;
+}
+
+// The task matrices of QuadrupedController::buildTasks, rebuilt in dynamic matrices for the
+// reference solve: stance rows of the legs in contact (but the swing leg), J_swing, J_cogxy,
+// J_P = [0 0 I; J_cogz], and law (24) for their desired velocities.
+struct ReferenceTick {
+  const Model& model;
+  std::array<int, 4> feet;
+  TaskGains gains;
+  double lambda;
+  Data data{model};
+  std::array<Matrix3X, 4> foot_jacobian;
+  Matrix3X cog_jacobian;
+
+  ReferenceTick(const Model& m, const std::array<int, 4>& f, double lambda_)
+      : model(m), feet(f), lambda(lambda_), cog_jacobian(3, m.velocityCount()) {
+    for (Matrix3X& J : foot_jacobian) J.resize(3, m.velocityCount());
+  }
+
+  Eigen::VectorXd operator()(const Configuration& q, const QuadrupedReferences& refs) {
+    forwardKinematics(model, data, q);
+    centerOfGravity(model, data);
+    cogJacobian(model, data, cog_jacobian);
+    for (int leg = 0; leg < 4; ++leg)
+      pointJacobian(model, data, model.frame(feet[leg]).body, data.frame_position[feet[leg]], foot_jacobian[leg]);
+
+    const int nv = model.velocityCount();
+    int contacts = 0;
+    for (int leg = 0; leg < 4; ++leg) contacts += refs.stance[leg] && leg != refs.swing_leg;
+    Eigen::MatrixXd J_stance(3 * contacts, nv);
+    for (int leg = 0, row = 0; leg < 4; ++leg) {
+      if (!refs.stance[leg] || leg == refs.swing_leg) continue;
+      J_stance.middleRows(row, 3) = foot_jacobian[leg];
+      row += 3;
+    }
+    const Eigen::MatrixXd J_cogxy = cog_jacobian.topRows(2);
+    const Eigen::VectorXd x_cogxy = refs.cog.velocity + gains.cog_xy * (refs.cog.position - data.cog.head<2>());
+    Eigen::MatrixXd J_swing(0, nv);
+    Eigen::VectorXd x_swing(0);
+    if (refs.swing_leg >= 0) {
+      J_swing = foot_jacobian[refs.swing_leg];
+      x_swing = refs.swing.velocity +
+                gains.swing * (refs.swing.position - data.frame_position[feet[refs.swing_leg]]);
+    }
+    Eigen::MatrixXd J_P = Eigen::MatrixXd::Zero(4, nv);
+    J_P.block(0, model.baseAngularIndex(), 3, 3).setIdentity();
+    J_P.row(3) = cog_jacobian.row(2);
+    Eigen::VectorXd x_P(4);
+    x_P.head(3) = gains.orientation * rotationLog(refs.base_orientation * data.body_rotation[0].transpose());
+    x_P(3) = gains.cog_height * (refs.cog_height - data.cog.z());
+    return reference::method3(J_stance, J_swing, J_cogxy, J_P, x_swing, x_cogxy, x_P, lambda);
+  }
+};
+
+// legs: 4 or 3 (leg 0 swinging).
+void tick(benchmark::State& state, BalanceMethod method, int legs) {
+  const LittleDog& dog = littleDog();
+  BalanceConfig config;
+  config.method = method;
+  QuadrupedController controller(dog.model, dog.feet, config);
+  const std::vector<QuadrupedReferences>& refs = dog.references[legs == 4 ? 0 : 1];
+  if (method == BalanceMethod::Method3) {  // the reference computes the same q̇
+    ReferenceTick reference(dog.model, dog.feet, config.lambda);
+    for (int i = 0; i < kConfigurations; ++i) {
+      const Eigen::VectorXd expected = reference(dog.configurations[i], refs[i]);
+      const Eigen::VectorXd& qdot = controller.update(dog.configurations[i], refs[i]).qdot;
+      if ((qdot - expected).norm() > 1e-8 * (1.0 + expected.norm())) {
+        state.SkipWithError("controller and reference method 3 disagree");
+        return;
+      }
+    }
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % kConfigurations;
+    const BalanceResult& r = controller.update(dog.configurations[k], refs[k]);
+    benchmark::DoNotOptimize(r.qdot.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void referenceTick(benchmark::State& state, int legs) {
+  const LittleDog& dog = littleDog();
+  ReferenceTick reference(dog.model, dog.feet, BalanceConfig{}.lambda);
+  const std::vector<QuadrupedReferences>& refs = dog.references[legs == 4 ? 0 : 1];
+  size_t i = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % kConfigurations;
+    const Eigen::VectorXd qdot = reference(dog.configurations[k], refs[k]);
+    benchmark::DoNotOptimize(qdot.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::pair<const char*, BalanceMethod> methods[] = {{"method1", BalanceMethod::Method1},
+                                                           {"method2", BalanceMethod::Method2},
+                                                           {"method3", BalanceMethod::Method3},
+                                                           {"adaptive", BalanceMethod::AdaptiveMethod3}};
+  for (int legs : {4, 3}) {
+    std::string suffix = "/";
+    suffix += std::to_string(legs);
+    suffix += "legs";
+    for (const auto& [name, method] : methods)
+      benchmark::RegisterBenchmark(("BM_Tick/" + std::string(name) + suffix).c_str(), tick, method, legs);
+    benchmark::RegisterBenchmark(("BM_ReferenceMethod3" + suffix).c_str(), referenceTick, legs);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
