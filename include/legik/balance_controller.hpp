@@ -122,7 +122,7 @@ class BalanceController {
   BalanceConfig config_;
   int stance_rows_ = 0, swing_rows_ = 0, cogxy_rows_ = 0, posture_rows_ = 0;
 
-  Eigen::MatrixXd JA_;  // [J_stance; J_cogxy; J_swing]: J_B = top rows
+  // J_A = [J_stance; J_cogxy; J_swing] lives in A_ (J_B = its top rows, copied into B_).
   Eigen::VectorXd xA_;  // [0; ẋ_cogxy; ẋ_swing]
   Eigen::VectorXd xP_;  // ẋ_P
   PseudoInverse A_, B_, swing_, P_;

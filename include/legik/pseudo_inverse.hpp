@@ -10,10 +10,14 @@
 // decomposed twice:
 //   pinv.setMatrix(J);           // copy J into the workspace and form the Gram matrix J Jᵀ
 //   pinv.analyze();              // optional: rank, σ_min, condition, manipulability
+//                                //   (analyze(Analysis::SigmaMin): rank, σ_min, manipulability,
+//                                //   cheaply, from the Cholesky factor that factorize(0) reuses)
 //   pinv.factorize(lambda);      // LLT of J Jᵀ + λ² I, or the SVD when that is singular
 //   pinv.solve(b, x);            // x = J# b, without forming J#
 //   pinv.projectNullSpace(y, x); // x = N y = y − J# (J y), without forming N
-// (`compute(J, lambda)` runs the three stages.)
+// (`compute(J, lambda)` runs the three stages.) A workspace can also take the leading rows of
+// another one's matrix, with its J Jᵀ and undamped Cholesky factor (setLeadingRows), and J can
+// be written in place (beginMatrix / endMatrix) instead of copied.
 //
 // Allocation: the constructor / reserve(max_rows, max_cols) allocate everything; afterwards
 // every call with rows ≤ max_rows and cols ≤ max_cols allocates nothing. The workspace holds
@@ -41,6 +45,15 @@ inline SolveStatus worst(SolveStatus a, SolveStatus b) {
   return (a == SolveStatus::Singular || b == SolveStatus::Singular) ? SolveStatus::Singular
                                                                     : SolveStatus::Ok;
 }
+
+// What analyze() computes. Full: all of MatrixDiagnostics, from the eigenvalues of J Jᵀ.
+// SigmaMin: rank, σ_min and manipulability only (sigma_max and condition are NaN), from the
+// Cholesky factor of J Jᵀ — manipulability = Π L_ii, σ_min² = the smallest eigenvalue by
+// inverse iteration with shifts certified by Cholesky (λ_min ∈ (shift, Rayleigh quotient],
+// to ~1e-11 relative plus round-off), warm-started from the previous call's vector — which
+// factorize(0) then reuses. Falls back to Full when J is not of full row rank numerically
+// (Cholesky fails or σ_min < tolerance) or the iteration does not converge.
+enum class Analysis { Full, SigmaMin };
 
 // How to factorize. Cholesky: the fast full-row-rank path, falling back to the SVD when J is
 // found singular (undamped only). Svd: always the SVD (rank-revealing, slower).
@@ -82,9 +95,22 @@ class PseudoInverse {
     J_.topLeftCorner(rows_, cols_) = J;
     formGram();
   }
-  // Stage 2 (optional): eigenvalues of J Jᵀ only. Also makes factorize(0) decide singularity
+  // Stage 1 alternative: write J in place. Returns the rows × cols block to fill (its previous
+  // contents are unspecified); endMatrix() then forms J Jᵀ. Nothing else in between.
+  Eigen::Block<Eigen::MatrixXd> beginMatrix(int rows, int cols) {
+    checkSize(rows, cols);
+    rows_ = rows;
+    cols_ = cols;
+    return J_.topLeftCorner(rows_, cols_);
+  }
+  void endMatrix() { formGram(); }
+  // Stage 1 alternative: J = the first `rows` rows of other's matrix. J Jᵀ is their leading
+  // block, and so is the Cholesky factor (adopted if other holds the undamped one, e.g. after
+  // other.analyze(Analysis::SigmaMin)): nothing is recomputed.
+  void setLeadingRows(const PseudoInverse& other, int rows);
+  // Stage 2 (optional): diagnostics (see Analysis). Also makes factorize(0) decide singularity
   // from σ_min (otherwise from the Cholesky pivots, which can miss near-singularity).
-  const MatrixDiagnostics& analyze();
+  const MatrixDiagnostics& analyze(Analysis what = Analysis::Full);
   // Stage 2 alternative: adopt the diagnostics of this same matrix, already computed in another
   // workspace (J_A = J_B in four-leg stance), instead of decomposing it again.
   void setDiagnostics(const MatrixDiagnostics& diagnostics) {
@@ -137,6 +163,11 @@ class PseudoInverse {
 
   void checkSize(int rows, int cols) const;
   void formGram();
+  void analyzeFull();
+  bool analyzeSigmaMin();
+  // λ_min(J Jᵀ) from the undamped factor in L_; false if not converged.
+  bool smallestEigenvalue(double& lambda_min);
+  // L_ = Cholesky factor of J Jᵀ + λ² I, reused if it is already there.
   bool factorizeCholesky();
   void factorizeSvd();
   // Y = J# B with B already in Bwork_ (rows × m), result in Xwork_ (cols × m).
@@ -154,6 +185,13 @@ class PseudoInverse {
   Eigen::MatrixXd J_;     // max_rows × max_cols, J in the top-left block
   Eigen::MatrixXd G_;     // max_rows × max_rows, J Jᵀ zero-padded
   Eigen::MatrixXd L_;     // max_rows × max_rows, Cholesky factor of J Jᵀ + λ² I
+  bool factor_valid_ = false;   // L_ holds the factor for factor_lambda_ (or its failure)
+  bool factor_ok_ = false;
+  double factor_lambda_ = 0.0;
+  Eigen::MatrixXd Ls_, Lt_;     // max_rows × max_rows: Cholesky factors of J Jᵀ − s I (current, trial)
+  Eigen::VectorXd vmin_;        // eigenvector estimate of λ_min (warm start), max_rows
+  int vmin_rows_ = -1;          // its size, −1 if none
+  Eigen::VectorXd iter_work_;   // max_rows
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
   Eigen::MatrixXd Jpad_;  // max_rows × max_cols, J zero-padded for the SVD
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;

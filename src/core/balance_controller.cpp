@@ -56,7 +56,6 @@ BalanceController::BalanceController(const BalanceCapacity& capacity, const Bala
   const int nv = capacity.nv;
   const int rows_B = capacity.max_stance_rows + capacity.max_cogxy_rows;
   const int rows_A = rows_B + capacity.max_swing_rows;
-  JA_.setZero(rows_A, nv);
   xA_.setZero(rows_A);
   xP_.setZero(capacity.max_posture_rows);
   A_.reserve(rows_A, nv);
@@ -100,23 +99,27 @@ void BalanceController::load(const BalanceTasks& t) {
   posture_rows_ = static_cast<int>(t.posture.rows());
   const int rows_B = stance_rows_ + cogxy_rows_, rows_A = rows_B + swing_rows_;
 
-  JA_.topRows(stance_rows_) = t.stance;
-  JA_.middleRows(stance_rows_, cogxy_rows_) = t.cogxy;
-  JA_.middleRows(rows_B, swing_rows_) = t.swing;
+  // J_A is written straight into A's workspace; J_B = its top rows, with J_B J_Bᵀ and the
+  // undamped Cholesky factor the leading blocks of J_A's: nothing is formed twice.
+  auto JA = A_.beginMatrix(rows_A, nv);
+  JA.topRows(stance_rows_) = t.stance;
+  JA.middleRows(stance_rows_, cogxy_rows_) = t.cogxy;
+  JA.middleRows(rows_B, swing_rows_) = t.swing;
+  A_.endMatrix();
   xA_.head(stance_rows_).setZero();  // stance feet do not move
   xA_.segment(stance_rows_, cogxy_rows_) = t.cogxy_velocity;
   xA_.segment(rows_B, swing_rows_) = t.swing_velocity;
   xP_.head(posture_rows_) = t.posture_velocity;
 
-  B_.setMatrix(JA_.topRows(rows_B));
-  A_.setMatrix(JA_.topRows(rows_A));
   P_.setMatrix(t.posture);
-  // σ_min of J_B and J_A: diagnostics, singularity test of the undamped inversions, adaptive λ.
-  B_.analyze();
+  // σ_min of J_A and J_B: diagnostics, singularity test of the undamped inversions, adaptive λ.
+  // From the undamped Cholesky factors (which factorize(0) then reuses) by inverse iteration.
+  A_.analyze(Analysis::SigmaMin);
+  B_.setLeadingRows(A_, rows_B);
   if (swing_rows_ == 0) {
-    A_.setDiagnostics(B_.diagnostics());  // J_A = J_B: do not decompose it twice
+    B_.setDiagnostics(A_.diagnostics());  // J_B = J_A: do not analyze it twice
   } else {
-    A_.analyze();
+    B_.analyze(Analysis::SigmaMin);
   }
 }
 
@@ -137,7 +140,9 @@ SolveStatus BalanceController::method2(double lambda, Eigen::Ref<Eigen::VectorXd
   P_.solve(xP(), term_);                // J_P# ẋ_P
   A_.projectNullSpace(term_, term_);    // N_A^λ J_P# ẋ_P
   if (swing_rows_ > 0) {
-    status = worst(status, swing_.compute(JA_.middleRows(B_.rows(), swing_rows_)));
+    swing_.setMatrix(A_.matrix().middleRows(B_.rows(), swing_rows_));
+    swing_.analyze(Analysis::SigmaMin);
+    status = worst(status, swing_.factorize(0.0));
     swing_.solve(xSwing(), term2_);     // J_swing# ẋ_swing
     term_ += term2_;
   }
