@@ -24,7 +24,8 @@ struct LittleDog {
     std::uniform_real_distribution<double> u(-1, 1);
     for (int i = 0; i < 256; ++i) {
       Configuration q = Configuration::neutral(model);
-      q.joints = robot.stanceJoints(model) + 0.3 * Eigen::VectorXd::NullaryExpr(model.jointCount(), [&] { return u(rng); });
+      q.joints = robot.stanceJoints(model);
+      for (int j = 0; j < model.jointCount(); ++j) q.joints[j] += 0.3 * u(rng);
       q.base_position = Eigen::Vector3d(u(rng), u(rng), 0.15);
       q.base_orientation = Eigen::Quaterniond(1, 0.2 * u(rng), 0.2 * u(rng), u(rng)).normalized();
       configurations.push_back(q);
