@@ -8,6 +8,9 @@
 //                             by legik::reference::method3 (dynamic matrices, JacobiSVD, equation
 //                             (23) literally): the baseline the fast controller is measured against.
 //
+//   …/smooth                  along a smooth 1 s trajectory at 500 Hz (warm-started σ_min
+//                             iteration, as in a control loop), …/smooth/no_sigma without the
+//                             σ_min diagnostics.
 // 64 perturbed stance configurations are cycled (base level ±0.05 rad roll/pitch at height
 // ~0.14 m, joints ±0.1 rad around the stance posture); the COG and swing references are slightly
 // off the current COG and foot, so every task has a nonzero velocity.
@@ -28,31 +31,37 @@ namespace {
 
 using namespace legik;
 
-constexpr int kConfigurations = 64;
+constexpr int kConfigurations = 64;   // independent random poses, cycled (pessimistic)
+constexpr int kTrajectoryTicks = 500;  // one second of a smooth 500 Hz motion (what a loop sees)
+
+// Configurations and the references of each, in 4-leg (index 0) and 3-leg stance (index 1,
+// leg 0 swinging).
+struct Dataset {
+  std::vector<Configuration> configurations;
+  std::array<std::vector<QuadrupedReferences>, 2> references;
+};
 
 struct LittleDog {
   RobotDescription robot = RobotDescription::load(std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json");
   Model model = robot.buildModel();
   std::array<int, 4> feet{};
-  std::vector<Configuration> configurations;
-  // Per configuration and stance (index 0: four legs, 1: three legs, leg 0 swinging).
-  std::array<std::vector<QuadrupedReferences>, 2> references;
+  Dataset random, trajectory;
 
-  LittleDog() {
-    const std::vector<int> f = robot.footFrames(model);
-    for (int leg = 0; leg < 4; ++leg) feet[leg] = f[leg];
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> u(-1, 1);
+  // `offset(k, i)` ∈ [−1, 1]: the k-th pose's i-th perturbation (0..n−1 joints, n.. base).
+  template <typename Offset>
+  Dataset makeDataset(int count, Offset offset) const {
+    Dataset set;
+    const int n = model.jointCount();
     const Eigen::VectorXd stance = robot.stanceJoints(model);
     Data data(model);
-    for (int i = 0; i < kConfigurations; ++i) {
+    for (int k = 0; k < count; ++k) {
       Configuration q = Configuration::neutral(model);
-      q.joints = stance;  // an explicit loop: NullaryExpr may call a stateful functor out of order
-      for (int j = 0; j < model.jointCount(); ++j) q.joints[j] += 0.1 * u(rng);
-      q.base_position = Eigen::Vector3d(0.01 * u(rng), 0.01 * u(rng), 0.14 + 0.005 * u(rng));
-      q.base_orientation = Eigen::AngleAxisd(0.05 * u(rng), Eigen::Vector3d::UnitX()) *
-                           Eigen::AngleAxisd(0.05 * u(rng), Eigen::Vector3d::UnitY());
-      configurations.push_back(q);
+      q.joints = stance;
+      for (int j = 0; j < n; ++j) q.joints[j] += 0.1 * offset(k, j);
+      q.base_position = Eigen::Vector3d(0.01 * offset(k, n), 0.01 * offset(k, n + 1), 0.14 + 0.005 * offset(k, n + 2));
+      q.base_orientation = Eigen::AngleAxisd(0.05 * offset(k, n + 3), Eigen::Vector3d::UnitX()) *
+                           Eigen::AngleAxisd(0.05 * offset(k, n + 4), Eigen::Vector3d::UnitY());
+      set.configurations.push_back(q);
 
       forwardKinematics(model, data, q);
       centerOfGravity(model, data);
@@ -65,9 +74,25 @@ struct LittleDog {
       three.swing_leg = 0;
       three.swing.position = data.frame_position[feet[0]] + Eigen::Vector3d(0.004, 0.0, 0.006);
       three.swing.velocity = Eigen::Vector3d(0.05, 0.0, 0.1);
-      references[0].push_back(four);
-      references[1].push_back(three);
+      set.references[0].push_back(four);
+      set.references[1].push_back(three);
     }
+    return set;
+  }
+
+  LittleDog() {
+    const std::vector<int> f = robot.footFrames(model);
+    for (int leg = 0; leg < 4; ++leg) feet[leg] = f[leg];
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<double> draws(kConfigurations * (model.jointCount() + 5));
+    for (double& d : draws) d = u(rng);  // drawn in a fixed order
+    const int stride = model.jointCount() + 5;
+    random = makeDataset(kConfigurations, [&](int k, int i) { return draws[k * stride + i]; });
+    // Each coordinate a slow sinusoid of its own phase: consecutive ticks 2 ms apart.
+    trajectory = makeDataset(kTrajectoryTicks, [](int k, int i) {
+      return std::sin(2.0 * M_PI * k / kTrajectoryTicks + 0.7 * i);
+    });
   }
 };
 
@@ -128,18 +153,22 @@ struct ReferenceTick {
   }
 };
 
-// legs: 4 or 3 (leg 0 swinging).
-void tick(benchmark::State& state, BalanceMethod method, int legs) {
+// legs: 4 or 3 (leg 0 swinging); `smooth`: the trajectory instead of the random poses;
+// `diagnostics`: σ_min of J_A and J_B reported on every tick.
+void tick(benchmark::State& state, BalanceMethod method, int legs, bool smooth, bool diagnostics) {
   const LittleDog& dog = littleDog();
+  const Dataset& set = smooth ? dog.trajectory : dog.random;
+  const size_t count = set.configurations.size();
   BalanceConfig config;
   config.method = method;
+  config.sigma_min_diagnostics = diagnostics;
   QuadrupedController controller(dog.model, dog.feet, config);
-  const std::vector<QuadrupedReferences>& refs = dog.references[legs == 4 ? 0 : 1];
+  const std::vector<QuadrupedReferences>& refs = set.references[legs == 4 ? 0 : 1];
   if (method == BalanceMethod::Method3) {  // the reference computes the same q̇
     ReferenceTick reference(dog.model, dog.feet, config.lambda);
-    for (int i = 0; i < kConfigurations; ++i) {
-      const Eigen::VectorXd expected = reference(dog.configurations[i], refs[i]);
-      const Eigen::VectorXd& qdot = controller.update(dog.configurations[i], refs[i]).qdot;
+    for (size_t k = 0; k < count; ++k) {
+      const Eigen::VectorXd expected = reference(set.configurations[k], refs[k]);
+      const Eigen::VectorXd& qdot = controller.update(set.configurations[k], refs[k]).qdot;
       if ((qdot - expected).norm() > 1e-8 * (1.0 + expected.norm())) {
         state.SkipWithError("controller and reference method 3 disagree");
         return;
@@ -148,8 +177,8 @@ void tick(benchmark::State& state, BalanceMethod method, int legs) {
   }
   size_t i = 0;
   for (auto _ : state) {
-    const size_t k = i++ % kConfigurations;
-    const BalanceResult& r = controller.update(dog.configurations[k], refs[k]);
+    const size_t k = i++ % count;
+    const BalanceResult& r = controller.update(set.configurations[k], refs[k]);
     benchmark::DoNotOptimize(r.qdot.data());
     benchmark::ClobberMemory();
   }
@@ -158,11 +187,11 @@ void tick(benchmark::State& state, BalanceMethod method, int legs) {
 void referenceTick(benchmark::State& state, int legs) {
   const LittleDog& dog = littleDog();
   ReferenceTick reference(dog.model, dog.feet, BalanceConfig{}.lambda);
-  const std::vector<QuadrupedReferences>& refs = dog.references[legs == 4 ? 0 : 1];
+  const std::vector<QuadrupedReferences>& refs = dog.random.references[legs == 4 ? 0 : 1];
   size_t i = 0;
   for (auto _ : state) {
     const size_t k = i++ % kConfigurations;
-    const Eigen::VectorXd qdot = reference(dog.configurations[k], refs[k]);
+    const Eigen::VectorXd qdot = reference(dog.random.configurations[k], refs[k]);
     benchmark::DoNotOptimize(qdot.data());
     benchmark::ClobberMemory();
   }
@@ -179,8 +208,12 @@ int main(int argc, char** argv) {
     std::string suffix = "/";
     suffix += std::to_string(legs);
     suffix += "legs";
-    for (const auto& [name, method] : methods)
-      benchmark::RegisterBenchmark(("BM_Tick/" + std::string(name) + suffix).c_str(), tick, method, legs);
+    for (const auto& [name, method] : methods) {
+      const std::string base = "BM_Tick/" + std::string(name) + suffix;
+      benchmark::RegisterBenchmark(base.c_str(), tick, method, legs, false, true);
+      benchmark::RegisterBenchmark((base + "/smooth").c_str(), tick, method, legs, true, true);
+      benchmark::RegisterBenchmark((base + "/smooth/no_sigma").c_str(), tick, method, legs, true, false);
+    }
     benchmark::RegisterBenchmark(("BM_ReferenceMethod3" + suffix).c_str(), referenceTick, legs);
   }
   benchmark::Initialize(&argc, argv);

@@ -39,6 +39,10 @@ struct BalanceConfig {
   double epsilon = 0.05;     // adaptive method 3: σ_min(J_A) below which damping starts
   double lambda_max = 0.05;  // adaptive method 3: λ at σ_min(J_A) = 0
   double rank_tolerance = PseudoInverse::kDefaultTolerance;  // σ below it count as zero
+  // Report σ_min of J_A and J_B in every result (inverse iteration on the Cholesky factors,
+  // the larger part of a tick). Off: they are NaN, the undamped inversions test singularity
+  // on the Cholesky pivots only, and adaptive method 3 still computes σ_min(J_A) for its λ.
+  bool sigma_min_diagnostics = true;
 };
 
 // One tick's input. References, so the caller's matrices are read in place: bind contiguous

@@ -1,5 +1,7 @@
 #include "legik/balance_controller.hpp"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -114,8 +116,10 @@ void BalanceController::load(const BalanceTasks& t) {
   P_.setMatrix(t.posture);
   // σ_min of J_A and J_B: diagnostics, singularity test of the undamped inversions, adaptive λ.
   // From the undamped Cholesky factors (which factorize(0) then reuses) by inverse iteration.
-  A_.analyze(Analysis::SigmaMin);
+  const bool diagnostics = config_.sigma_min_diagnostics;
+  if (diagnostics || config_.method == BalanceMethod::AdaptiveMethod3) A_.analyze(Analysis::SigmaMin);
   B_.setLeadingRows(A_, rows_B);
+  if (!diagnostics) return;
   if (swing_rows_ == 0) {
     B_.setDiagnostics(A_.diagnostics());  // J_B = J_A: do not analyze it twice
   } else {
@@ -194,8 +198,10 @@ void BalanceController::solve(const BalanceTasks& tasks, BalanceResult& result) 
   }
   result.method = config_.method;
   result.lambda = lambda;
-  result.sigma_min_A = A_.diagnostics().sigma_min;  // from the SVD if it ran: more accurate
-  result.sigma_min_B = B_.diagnostics().sigma_min;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool have_A = config_.sigma_min_diagnostics || config_.method == BalanceMethod::AdaptiveMethod3;
+  result.sigma_min_A = have_A ? A_.diagnostics().sigma_min : nan;  // from the SVD if it ran
+  result.sigma_min_B = config_.sigma_min_diagnostics ? B_.diagnostics().sigma_min : nan;
   result.joint_qdot = result.qdot.head(capacity_.nv - 6);
   evaluate(result);
 }

@@ -359,3 +359,33 @@ TEST(BalanceController, NoHeapAllocationAcrossMethodsAndContactSwitches) {
 
 }  // namespace
 }  // namespace legik
+
+namespace legik {
+namespace {
+
+TEST(BalanceController, SigmaMinDiagnosticsOffGivesTheSameCommand) {
+  std::mt19937 rng(21);
+  BalanceConfig off;
+  off.sigma_min_diagnostics = false;
+  BalanceController with(BalanceCapacity{}), without(BalanceCapacity{}, off);
+  for (bool three_legs : {false, true}) {
+    for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method2, BalanceMethod::Method3,
+                                 BalanceMethod::AdaptiveMethod3}) {
+      const Scenario s = makeScenario(rng, three_legs);
+      const BalanceResult a = solveWith(with, method, s, 0.05);
+      const BalanceResult b = solveWith(without, method, s, 0.05);
+      EXPECT_LT((a.qdot - b.qdot).norm(), 1e-12 * (1.0 + a.qdot.norm())) << toString(method);
+      EXPECT_EQ(a.status, b.status);
+      EXPECT_TRUE(std::isnan(b.sigma_min_B));
+      EXPECT_EQ(std::isnan(b.sigma_min_A), method != BalanceMethod::AdaptiveMethod3);
+    }
+  }
+  // An exactly singular J_A is still reported, from the Cholesky pivots.
+  const Scenario singular = makeScenario(rng, true, 0.0);
+  const BalanceResult r = solveWith(without, BalanceMethod::Method1, singular);
+  EXPECT_EQ(r.status, SolveStatus::Singular);
+  EXPECT_TRUE(r.qdot.allFinite());
+}
+
+}  // namespace
+}  // namespace legik
