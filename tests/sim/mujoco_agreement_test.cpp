@@ -120,8 +120,12 @@ TEST_P(MujocoAgreement, VelocityConversionMatchesJacobians) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, MujocoAgreement,
                          ::testing::Values(Case{"littledog/littledog.robot.json", "littledog/littledog.xml"},
-                                           Case{"testbots/hexapod.robot.json", ""}),
-                         [](const auto& info) { return info.param.mjcf.empty() ? std::string("hexapod") : std::string("littledog"); });
+                                           Case{"testbots/hexapod.robot.json", ""},
+                                           Case{"testbots/longdog.robot.json", ""}),
+                         [](const auto& info) {
+                           const std::string& d = info.param.description;
+                           return d.substr(d.find('/') + 1, d.find('.') - d.find('/') - 1);
+                         });
 
 TEST(LittleDogScene, CommittedSceneIsUpToDate) {
   const RobotDescription robot = RobotDescription::load(kRobots + "littledog/littledog.robot.json");

@@ -97,6 +97,23 @@ TEST(WalkSimulation, IsDeterministic) {
   }
 }
 
+// A user's URDF quadruped of other proportions walks from its description alone (generated
+// MuJoCo scene, no hand-written MJCF).
+TEST(WalkSimulation, AnotherQuadrupedWalksFromItsDescription) {
+  const RobotDescription robot = RobotDescription::load(std::string(LEGIK_SOURCE_DIR) + "/robots/testbots/longdog.robot.json");
+  for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method3}) {
+    WalkSettings settings = WalkSettings::forRobot(robot);
+    settings.gait.cycles = 1;
+    settings.controller.method = method;
+    WalkSimulation sim(robot, settings);
+    const WalkMetrics m = sim.run();
+    EXPECT_FALSE(m.fell) << toString(method);
+    EXPECT_GT(m.distance, 0.5 * m.planned_distance) << toString(method);
+    EXPECT_GT(m.min_stability_margin, 0.0) << toString(method);
+    EXPECT_LT(m.max_constraint_residual, 1e-9) << toString(method);
+  }
+}
+
 TEST(WalkSimulation, RejectsImpossibleSettings) {
   const RobotDescription robot = RobotDescription::load(kLittleDog);
   WalkSettings settings = WalkSettings::forRobot(robot);
