@@ -1,5 +1,6 @@
 // `legik compare`: the paper's evaluation. The same gait walked by methods 1, 2, 3 and
 // adaptive method 3, side by side, with the paper's figures.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -26,10 +27,21 @@ void addCompareCommand(CLI::App& app) {
                   << settings.gait.period << " s, stride " << settings.gait.stride << " m, lambda " << o->lambda << "\n";
       runs.push_back(runAndSave(robot, settings, *o, toString(method)));
     }
+    // Method 3 at a smaller and a larger λ: the paper's "smaller λ shrinks ‖E_3‖" (Fig. 6).
+    for (double lambda : {0.01, 0.1}) {
+      WalkOptions other = *o;
+      other.lambda = lambda;
+      char name[40];
+      std::snprintf(name, sizeof name, "method3_lambda%g", lambda);
+      sim::WalkMetrics m = runAndSave(robot, makeSettings(robot, other, BalanceMethod::Method3), other, name);
+      m.controller = name;
+      runs.push_back(m);
+    }
     sim::writeSummaryJson(o->out + "/summary.json", runs);
     sim::printTable(std::cout, runs);
     if (o->figures) plotFigures(o->out);
-    std::cout << "wrote " << o->out << "/{method1,method2,method3,adaptive_method3}.csv, " << o->out << "/summary.json\n";
+    std::cout << "wrote " << o->out << "/{method1,method2,method3,adaptive_method3,method3_lambda0.01,method3_lambda0.1}.csv, "
+              << o->out << "/summary.json\n";
     for (const sim::WalkMetrics& m : runs)
       if (m.fell) throw InvalidArgument(m.controller + ": the robot fell");
   });

@@ -429,9 +429,11 @@ def fig6(runs, outdir, lam_runs):
     lam_txt = ""
     if r.has("lambda"):
         lam_txt = ", λ=%.3g" % np.nanmedian(r.get("lambda")[i0:i1])
-    ax.plot(tt, e2, color="tab:red", lw=2.0,
+    # E is sampled on a subset of ticks (NaN elsewhere): draw the sampled points only.
+    m2, m3 = np.isfinite(e2), np.isfinite(e3)
+    ax.plot(tt[m2], e2[m2], color="tab:red", lw=2.0,
             label="‖E₂‖_F (eq. 19 swing distortion)")
-    ax.plot(tt, e3, color="tab:green", lw=2.0,
+    ax.plot(tt[m3], e3[m3], color="tab:green", lw=2.0,
             label="‖E₃‖_F (eq. 23 swing distortion%s)" % lam_txt)
     cmap = plt.get_cmap("viridis")
     for j, (lam, tag, lr) in enumerate(lam_runs):
@@ -442,7 +444,9 @@ def fig6(runs, outdir, lam_runs):
             continue
         _, _, j0, j1 = fs
         lt = lr.get("t")
-        ax.plot(lt[j0:j1] - lt[j0], lr.get("E3")[j0:j1], lw=1.3, ls="--",
+        le3 = lr.get("E3")[j0:j1]
+        lm = np.isfinite(le3)
+        ax.plot((lt[j0:j1] - lt[j0])[lm], le3[lm], lw=1.3, ls="--",
                 color=cmap(j / max(1, len(lam_runs) - 1) * 0.85),
                 label="‖E₃‖_F, λ=%s" % tag)
     ax.set_xlabel("time since FL lift-off (t₀ = %.3f s) [s]" % t[i0])

@@ -65,6 +65,8 @@ class QuadrupedController {
   const BalanceResult& result() const { return result_; }
   // Equation (25) of the last swing tick (zeros when the last tick had no swing leg).
   const SwingDistortionResult& distortion() const { return distortion_; }
+  // Whether the last tick computed (25) (a swing tick with setComputeDistortion(true)).
+  bool distortionComputed() const { return distortion_computed_; }
 
  private:
   void buildTasks(const QuadrupedReferences& refs);
@@ -81,6 +83,7 @@ class QuadrupedController {
   BalanceController solver_;
   BalanceResult result_;
   bool compute_distortion_ = false;
+  bool distortion_computed_ = false;
   SwingDistortion distortion_solver_;
   SwingDistortionResult distortion_;
 };

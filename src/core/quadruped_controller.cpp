@@ -67,7 +67,8 @@ const BalanceResult& QuadrupedController::solve(const QuadrupedReferences& refs)
                            cogxy_velocity_,               posture_velocity_, swing_.topRows(swing_rows),
                            swing_velocity_.head(swing_rows)};
   solver_.solve(tasks, result_);
-  if (compute_distortion_ && swinging)
+  distortion_computed_ = compute_distortion_ && swinging;
+  if (distortion_computed_)
     distortion_solver_.compute(stance_.topRows(stance_rows_), swing_, cogxy_, solver_.config().lambda, distortion_);
   else
     distortion_ = SwingDistortionResult{};

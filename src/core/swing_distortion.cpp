@@ -41,8 +41,15 @@ void SwingDistortion::compute(const Eigen::Ref<const Eigen::MatrixXd>& J_stance,
   JA_.middleRows(ns + 3, nc) = J_cogxy;
   JB_.topRows(ns) = J_stance;
   JB_.middleRows(ns, nc) = J_cogxy;
-  out.status = worst(B_.compute(JB_.topRows(ns + nc)), swing_.compute(J_swing));
-  A_.compute(JA_.topRows(ns + 3 + nc), lambda);
+  // Undamped inversions need σ_min to detect a singular J_B or J_swing (the cheap estimate
+  // suffices); the damped J_A needs no analysis.
+  B_.setMatrix(JB_.topRows(ns + nc));
+  B_.analyze(Analysis::SigmaMin);
+  swing_.setMatrix(J_swing);
+  swing_.analyze(Analysis::SigmaMin);
+  out.status = worst(B_.factorize(0.0), swing_.factorize(0.0));
+  A_.setMatrix(JA_.topRows(ns + 3 + nc));
+  A_.factorize(lambda);
 
   // E_2 = I − J_swing N_B J_swing#
   swing_.pseudoInverse(M_);

@@ -37,9 +37,11 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
     if (s.swing_leg >= 0) {
       m.min_stability_margin = std::min(m.min_stability_margin, s.stability_margin);
       const double E = method == 1 ? 0.0 : method == 2 ? s.norm_E2 : s.norm_E3;
-      e_sum += E;
-      ++e_n;
-      m.max_E = std::max(m.max_E, E);
+      if (!std::isnan(E)) {  // NaN: not sampled on this tick
+        e_sum += E;
+        ++e_n;
+        m.max_E = std::max(m.max_E, E);
+      }
     }
     if (s.swing_leg == 0) {
       const double ez = std::abs(s.foot_desired[0].z() - s.foot[0].z());

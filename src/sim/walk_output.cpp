@@ -117,7 +117,7 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
       {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},
       {"wall / physics floor", [&](const WalkMetrics& m) { return m.floor_ratio > 0 ? fixed(m.floor_ratio, 2) : std::string("-"); }},
   };
-  const int label = 34, col = 22;
+  const int label = 34, col = 20;
   out << std::left << std::setw(label) << "controller";
   for (const WalkMetrics& m : runs) out << std::right << std::setw(col) << m.controller;
   out << "\n" << std::string(label + col * runs.size(), '-') << "\n";

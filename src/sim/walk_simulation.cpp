@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "legik/error.hpp"
 #include "legik/kinematics.hpp"
@@ -38,6 +39,7 @@ void WalkSettings::validate() const {
   requireFinitePositive(control_rate, "control rate");
   requireFinitePositive(touchdown_force, "touch-down force");
   requireFinitePositive(touchdown_speed, "touch-down speed");
+  if (distortion_every < 0) throw InvalidArgument("walk: distortion_every must be >= 0");
   if (!std::isfinite(settle_time) || settle_time < 0) throw InvalidArgument("walk: settle time must be finite and >= 0");
   const double substeps = 1.0 / (control_rate * physics_dt);
   if (std::abs(substeps - std::round(substeps)) > 1e-9 || std::round(substeps) < 1)
@@ -60,7 +62,6 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   scene.timestep = settings_.physics_dt;
   mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
   controller_ = std::make_unique<QuadrupedController>(model_, feet_, settings_.controller, settings_.gains);
-  controller_->setComputeDistortion(settings_.record_distortion);
   checkReach();
   substeps_ = static_cast<int>(std::lround(1.0 / (settings_.control_rate * settings_.physics_dt)));
   q_ = Configuration::neutral(model_);
@@ -141,6 +142,7 @@ void WalkSimulation::settle() {
   end_time_ = gait_->schedule().endTime() + 0.5;
   t_ = 0.0;
   log_.reserve(static_cast<size_t>((end_time_ + 1) * settings_.control_rate));
+  torques_.reserve(torques_.size() + log_.capacity());
 }
 
 bool WalkSimulation::fallen() const {
@@ -198,6 +200,8 @@ bool WalkSimulation::tick() {
   }
   previous_swing_ = phase.kind == PhaseKind::Swing ? phase.swing_leg : -1;
 
+  const bool distortion = settings_.distortion_every > 0 && ticks_++ % settings_.distortion_every == 0;
+  controller_->setComputeDistortion(distortion);
   const BalanceResult& result = controller_->solve(refs);
   q_desired_ += dt * result.joint_qdot;
   qdot_desired_ = result.joint_qdot;
@@ -227,8 +231,10 @@ void WalkSimulation::record(const QuadrupedReferences& refs, const BalanceResult
   s.sigma_min_B = result.sigma_min_B;
   s.lambda = result.lambda;
   s.constraint_residual = result.constraint_residual;
-  s.norm_E2 = controller_->distortion().norm_E2;
-  s.norm_E3 = controller_->distortion().norm_E3;
+  const bool measured = refs.swing_leg < 0 || controller_->distortionComputed();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.norm_E2 = measured ? controller_->distortion().norm_E2 : nan;
+  s.norm_E3 = measured ? controller_->distortion().norm_E3 : nan;
   if (refs.swing_leg >= 0) {
     Triangle2d tri;
     int k = 0;

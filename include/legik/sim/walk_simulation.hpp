@@ -26,7 +26,9 @@ struct WalkSettings {
   double settle_time = 0.5;        // s of standing before the gait starts
   double touchdown_force = 0.3;    // N: contact force confirming a touch-down
   double touchdown_speed = 0.02;   // m/s: a late foot keeps descending at this speed
-  bool record_distortion = true;   // log ‖E_2‖_F, ‖E_3‖_F on swing ticks
+  // Log ‖E_2‖_F, ‖E_3‖_F (a diagnostic costing three more factorizations) on every N-th tick
+  // of the swings, NaN on the others; 0: never. 5 = 100 Hz, enough for Fig. 6.
+  int distortion_every = 5;
 
   // Defaults for a robot: its description's gait settings.
   static WalkSettings forRobot(const RobotDescription& robot);
@@ -78,6 +80,7 @@ class WalkSimulation {
   Eigen::Vector3d late_target_ = Eigen::Vector3d::Zero();
   double late_since_ = 0.0;
   int previous_swing_ = -1;
+  long ticks_ = 0;
   Eigen::Vector3d swing_offset_ = Eigen::Vector3d::Zero();  // measured − planned at lift-off
   std::vector<WalkSample> log_;
   std::vector<Eigen::VectorXd> torques_;  // per control tick, for the replay
