@@ -51,12 +51,11 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   s.controller.lambda_max = o.lambda_max;
   s.controller.epsilon = o.epsilon;
   s.gait.cycles = o.cycles;
-  // Options left unset (NaN) keep the robot's values; a NaN given on the command line is
-  // indistinguishable, and the robot's value is finite, so validation still sees numbers.
-  if (!std::isnan(o.period)) s.gait.period = o.period;
-  if (!std::isnan(o.stride)) s.gait.stride = o.stride;
-  if (!std::isnan(o.lift)) s.gait.lift_height = o.lift;
-  if (!std::isnan(o.margin)) s.gait.stability_margin = o.margin;
+  // Options given override the robot's values; validate() below rejects NaN and the like.
+  if (o.period) s.gait.period = *o.period;
+  if (o.stride) s.gait.stride = *o.stride;
+  if (o.lift) s.gait.lift_height = *o.lift;
+  if (o.margin) s.gait.stability_margin = *o.margin;
   s.validate();
   return s;
 }

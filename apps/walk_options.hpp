@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "legik/sim/walk_simulation.hpp"
@@ -16,10 +17,8 @@ struct WalkOptions {
   double lambda_max = 0.05;
   double epsilon = 0.05;
   int cycles = 3;
-  double period = std::nan("");   // NaN: the robot description's value
-  double stride = std::nan("");
-  double lift = std::nan("");
-  double margin = std::nan("");
+  // Unset: the robot description's value.
+  std::optional<double> period, stride, lift, margin;
   std::string out = "out";
   bool figures = true;
   bool physics_floor = true;
