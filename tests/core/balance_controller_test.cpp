@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/random_matrix.hpp"
+
 #include <random>
 
 #include "legik/reference_method3.hpp"
@@ -18,13 +20,7 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 constexpr int kNv = 18;
 
-MatrixXd randomMatrix(std::mt19937& rng, int rows, int cols) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  MatrixXd m(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) m(i, j) = normal(rng);
-  return m;
-}
+using testing::randomMatrix;
 
 struct Scenario {
   MatrixXd stance, swing, cogxy, posture;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/random_matrix.hpp"
+
 #include <Eigen/SVD>
 #include <cmath>
 #include <random>
@@ -16,13 +18,7 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-MatrixXd randomMatrix(std::mt19937& rng, int rows, int cols) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  MatrixXd m(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) m(i, j) = normal(rng);
-  return m;
-}
+using testing::randomMatrix;
 
 VectorXd randomVector(std::mt19937& rng, int size) { return randomMatrix(rng, size, 1); }
 
