@@ -1,9 +1,11 @@
 find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)  # a peer for the kinematics benchmark
 file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(_b IN LISTS _benches)
   get_filename_component(_name ${_b} NAME_WE)
   add_executable(${_name} ${_b})
-  target_link_libraries(${_name} PRIVATE legik::core legik::urdf benchmark::benchmark)
+  target_link_libraries(${_name} PRIVATE legik::core legik::urdf benchmark::benchmark ${orocos_kdl_LIBRARIES})
+  target_include_directories(${_name} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   if(LEGIK_BUILD_SIM)
     target_link_libraries(${_name} PRIVATE legik::sim)
   endif()

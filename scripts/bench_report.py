@@ -23,5 +23,5 @@ for name, ts in runs.items():
     print(f"{name:60s} {medians[name]/1e3:10.3f} µs {pct(ts, 99)/1e3:10.3f} µs")
 for name in medians:
     for peer in medians:
-        if name != peer and name.replace("Legik", "Mujoco") == peer:
+        if name != peer and peer in (name.replace("Legik", "Mujoco"), name.replace("Legik", "Kdl")):
             print(f"ratio {name} / {peer}: {medians[name] / medians[peer]:.3f}")
