@@ -1,5 +1,6 @@
 #include "legik/sim/walk_simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -268,6 +269,7 @@ double WalkSimulation::replayTorques() const {
   const mjModel* m = mujoco_->mjModelPtr();
   mjData* d = mj_makeData(m);
   mj_resetDataKeyframe(m, d, 0);
+  mj_forward(m, d);  // as settle() does: the same warm start, so the same trajectory bit for bit
   const int n = model_.jointCount();
   std::vector<int> actuator(n);
   for (int j = 0; j < n; ++j) actuator[j] = mj_name2id(m, mjOBJ_ACTUATOR, model_.jointName(j).c_str());
@@ -277,6 +279,7 @@ double WalkSimulation::replayTorques() const {
     for (int k = 0; k < substeps_; ++k) mj_step(m, d);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  replay_matches_ = std::equal(d->qpos, d->qpos + m->nq, mujoco_->mjDataPtr()->qpos);
   mj_deleteData(d);
   return wall;
 }

@@ -114,6 +114,18 @@ TEST(WalkSimulation, AnotherQuadrupedWalksFromItsDescription) {
   }
 }
 
+TEST(WalkSimulation, ThePhysicsFloorReplaysTheSameTrajectory) {
+  // The floor the walk's overhead is measured against must be the same physics: replaying the
+  // logged torques from the same start reproduces the walk's final state bit for bit.
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  WalkSettings settings = WalkSettings::forRobot(robot);
+  settings.gait.cycles = 1;
+  WalkSimulation sim(robot, settings);
+  sim.run();
+  EXPECT_GT(sim.replayTorques(), 0.0);
+  EXPECT_TRUE(sim.replayMatchedTheWalk());
+}
+
 TEST(WalkSimulation, RejectsImpossibleSettings) {
   const RobotDescription robot = RobotDescription::load(kLittleDog);
   WalkSettings settings = WalkSettings::forRobot(robot);

@@ -57,6 +57,8 @@ class WalkSimulation {
   // The physics floor: the same scene stepped by MuJoCo alone, the logged torques replayed
   // for the same number of steps. Returns its wall time in seconds.
   double replayTorques() const;
+  // Whether the last replay ended in exactly the walk's final state (it should: same physics).
+  bool replayMatchedTheWalk() const { return replay_matches_; }
 
  private:
   void servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample);
@@ -84,6 +86,7 @@ class WalkSimulation {
   Eigen::Vector3d swing_offset_ = Eigen::Vector3d::Zero();  // measured − planned at lift-off
   std::vector<WalkSample> log_;
   std::vector<Eigen::VectorXd> torques_;  // per control tick, for the replay
+  mutable bool replay_matches_ = false;
 };
 
 }  // namespace legik::sim
