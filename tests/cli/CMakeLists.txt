@@ -16,3 +16,8 @@ legik_cli_error(missing_robot "robot" walk --robot /nonexistent.json --out ${_ou
 legik_cli_error(unknown_option "--bogus" walk --bogus)
 add_test(NAME cli.kinematics_demo COMMAND $<TARGET_FILE:legik> kinematics)
 set_tests_properties(cli.kinematics_demo PROPERTIES PASS_REGULAR_EXPRESSION "COG")
+
+# Offscreen rendering works headless (EGL or OSMesa) and ffmpeg writes the clip and the still.
+add_test(NAME cli.video
+         COMMAND sh -c "rm -f '${_out}/v.mp4' '${_out}/v.png' && '$<TARGET_FILE:legik>' walk --cycles 1 --no-figures --no-physics-floor --out '${_out}' --video '${_out}/v.mp4' && test -s '${_out}/v.mp4' && test -s '${_out}/v.png'")
+set_tests_properties(cli.video PROPERTIES TIMEOUT 600)
