@@ -16,7 +16,7 @@ function(legik_test_program name dir)
 endfunction()
 
 legik_test_program(legik_core_tests core legik::core)
-legik_test_program(legik_urdf_tests urdf legik::core legik::urdf)
+legik_test_program(legik_urdf_tests urdf legik::core legik::urdf nlohmann_json::nlohmann_json)
 if(LEGIK_BUILD_SIM)
   legik_test_program(legik_sim_tests sim legik::sim)
   add_subdirectory(cli)
