@@ -123,7 +123,7 @@ struct ReferenceTick {
     centerOfGravity(model, data);
     cogJacobian(model, data, cog_jacobian);
     for (int leg = 0; leg < 4; ++leg)
-      pointJacobian(model, data, model.frame(feet[leg]).body, data.frame_position[feet[leg]], foot_jacobian[leg]);
+      framePositionJacobian(model, data, feet[leg], foot_jacobian[leg]);
 
     const int nv = model.velocityCount();
     int contacts = 0;

@@ -52,10 +52,7 @@ void BM_LegikKinematicsUpdate(benchmark::State& state) {
   size_t i = 0;
   for (auto _ : state) {
     forwardKinematics(model, data, dog.configurations[i++ % dog.configurations.size()]);
-    for (int leg = 0; leg < 4; ++leg) {
-      const int f = dog.feet[leg];
-      pointJacobian(model, data, model.frame(f).body, data.frame_position[f], foot_jacobians[leg]);
-    }
+    for (int leg = 0; leg < 4; ++leg) framePositionJacobian(model, data, dog.feet[leg], foot_jacobians[leg]);
     centerOfGravity(model, data);
     cogJacobian(model, data, cog_jacobian);
     benchmark::DoNotOptimize(cog_jacobian.data());
@@ -102,10 +99,7 @@ void BM_LegikFootJacobians(benchmark::State& state) {
   size_t i = 0;
   for (auto _ : state) {
     forwardKinematics(model, data, dog.configurations[i++ % dog.configurations.size()]);
-    for (int leg = 0; leg < 4; ++leg) {
-      const int f = dog.feet[leg];
-      pointJacobian(model, data, model.frame(f).body, data.frame_position[f], foot_jacobians[leg]);
-    }
+    for (int leg = 0; leg < 4; ++leg) framePositionJacobian(model, data, dog.feet[leg], foot_jacobians[leg]);
     benchmark::DoNotOptimize(foot_jacobians[3].data());
     benchmark::ClobberMemory();
   }
@@ -161,7 +155,7 @@ void BM_KdlFootJacobians(benchmark::State& state) {
     Matrix3X J(3, model.velocityCount());
     for (int leg = 0; leg < 4; ++leg) {
       const int f = dog.feet[leg];
-      pointJacobian(model, data, model.frame(f).body, data.frame_position[f], J);
+      framePositionJacobian(model, data, f, J);
       solver.JntToJac(configurations[0], jacobians[leg], names[leg]);
       const Eigen::MatrixXd kdl = jacobians[leg].data.topRows(3);
       if ((kdl - J.leftCols(model.jointCount())).cwiseAbs().maxCoeff() > 1e-12) {

@@ -27,6 +27,10 @@ Eigen::Vector3d pointPosition(const Data& data, int body, const Eigen::Vector3d&
 void pointJacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p,
                    Eigen::Ref<Matrix3X> J);
 
+// Jacobian (3×(n+6)) of a frame's origin (after forwardKinematics): pointJacobian at the
+// frame's world position, on the frame's body. The feet's Jacobians.
+void framePositionJacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix3X> J);
+
 // Jacobian (6×(n+6)) of a frame: rows [linear velocity of its origin ; angular velocity], world.
 void frameJacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix6X> J);
 

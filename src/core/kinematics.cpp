@@ -146,9 +146,13 @@ void pointJacobian(const Model& model, const Data& data, int body, const Eigen::
   writeNegSkew(J, model.baseAngularIndex(), p - position[0]);
 }
 
+void framePositionJacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix3X> J) {
+  pointJacobian(model, data, model.kinematicFrames()[frame].body, data.frame_position[frame], J);
+}
+
 void frameJacobian(const Model& model, const Data& data, int frame, Eigen::Ref<Matrix6X> J) {
   const int body = model.kinematicFrames()[frame].body;
-  pointJacobian(model, data, body, data.frame_position[frame], J.topRows<3>());
+  framePositionJacobian(model, data, frame, J.topRows<3>());
   J.bottomRows<3>().setZero();
   const KinematicBody* bodies = model.kinematicBodies();
   for (int b = body; b > 0; b = bodies[b].parent)

@@ -28,10 +28,7 @@ void QuadrupedController::setConfiguration(const Configuration& q) {
   forwardKinematics(model_, data_, q);
   centerOfGravity(model_, data_);
   cogJacobian(model_, data_, cog_jacobian_);
-  for (int leg = 0; leg < 4; ++leg) {
-    const int f = feet_[leg];
-    pointJacobian(model_, data_, model_.frame(f).body, data_.frame_position[f], foot_jacobian_[leg]);
-  }
+  for (int leg = 0; leg < 4; ++leg) framePositionJacobian(model_, data_, feet_[leg], foot_jacobian_[leg]);
 }
 
 void QuadrupedController::buildTasks(const QuadrupedReferences& refs) {

@@ -68,9 +68,7 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
         knee_changes.push_back(change);
       }
     }
-    if (s.base_position.z() < 0.5 * log.front().base_position.z() || std::abs(s.base_rpy.x()) > 0.6 ||
-        std::abs(s.base_rpy.y()) > 0.6)
-      m.fell = true;
+    if (hasFallen(s.base_position.z(), s.base_rpy, log.front().base_position.z())) m.fell = true;
   }
   m.cog_rms = std::sqrt(cog_sq / log.size());
   m.lf_swing_z_rms = lf_n ? std::sqrt(lf_sq / lf_n) : 0.0;

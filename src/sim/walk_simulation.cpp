@@ -147,8 +147,7 @@ void WalkSimulation::settle() {
 }
 
 bool WalkSimulation::fallen() const {
-  const Eigen::Vector3d rpy = rollPitchYaw(q_.base_orientation);
-  return q_.base_position.z() < 0.5 * nominal_height_ || std::abs(rpy.x()) > 0.6 || std::abs(rpy.y()) > 0.6;
+  return hasFallen(q_.base_position.z(), rollPitchYaw(q_.base_orientation), nominal_height_);
 }
 
 bool WalkSimulation::tick() {

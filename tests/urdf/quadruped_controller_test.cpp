@@ -71,7 +71,7 @@ Check highPriorityErrors(const QuadrupedController& c, const QuadrupedReferences
   for (int leg = 0; leg < 4; ++leg) {
     if (!r.stance[leg] || leg == r.swing_leg) continue;
     const int f = dog().feet[leg];
-    pointJacobian(m, c.data(), m.frame(f).body, c.data().frame_position[f], J);
+    framePositionJacobian(m, c.data(), f, J);
     stance = std::max(stance, (J * qdot).norm());
   }
   Matrix3X Jc(3, m.velocityCount());
@@ -153,7 +153,7 @@ TEST(LittleDogControllers, SwingDistortionIsZeroForMethod3AtZeroLambdaAndShrinks
     Matrix3X J(3, m.velocityCount());
     for (int leg = 0; leg < 4; ++leg) {
       const int f = dog().feet[leg];
-      pointJacobian(m, data, m.frame(f).body, data.frame_position[f], J);
+      framePositionJacobian(m, data, f, J);
       if (leg == 0) swing = J;
       else stance.middleRows<3>(3 * (leg - 1)) = J;
     }

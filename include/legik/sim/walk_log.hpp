@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,12 @@ struct WalkMetrics {
   double wall_time = 0.0, real_time_factor = 0.0;
   double physics_floor_time = 0.0, floor_ratio = 0.0;  // MuJoCo alone replaying the torques
 };
+
+// The fall test of a walk: base below half its standing height, or rolled or pitched beyond
+// 0.6 rad. `rpy` = (roll, pitch, yaw).
+inline bool hasFallen(double base_height, const Eigen::Vector3d& rpy, double standing_height) {
+  return base_height < 0.5 * standing_height || std::abs(rpy.x()) > 0.6 || std::abs(rpy.y()) > 0.6;
+}
 
 // `knee_joints`: joint indices of the knees (leg order); `method` 1, 2 or 3 selects which ‖E‖.
 WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<int, 4>& knee_joints, int method);
