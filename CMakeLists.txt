@@ -20,7 +20,7 @@ add_compile_options(-Wall -Wextra)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # ---------------------------------------------------------------- legik::core (Eigen only)
-file(GLOB LEGIK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+file(GLOB_RECURSE LEGIK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(legik_core ${LEGIK_CORE_SOURCES})
 add_library(legik::core ALIAS legik_core)
 set_target_properties(legik_core PROPERTIES EXPORT_NAME core OUTPUT_NAME legik_core)

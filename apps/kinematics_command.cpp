@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 #include "legik/sim/mjcf.hpp"
 #include "legik/urdf/robot_description.hpp"
 

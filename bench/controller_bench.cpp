@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
-#include "legik/kinematics.hpp"
-#include "legik/quadruped_controller.hpp"
-#include "legik/reference_method3.hpp"
+#include "legik/model/kinematics.hpp"
+#include "legik/locomotion/quadruped_controller.hpp"
+#include "legik/ik/reference_method3.hpp"
 #include "legik/urdf/robot_description.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <kdl/treejnttojacsolver.hpp>
 #include <random>
 
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 #include "legik/sim/mjcf.hpp"
 #include "legik/sim/mujoco_robot.hpp"
 #include "legik/urdf/robot_description.hpp"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 
 namespace legik::sim {
 

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "legik/error.hpp"
-#include "legik/kinematics.hpp"
-#include "legik/support_polygon.hpp"
+#include "legik/model/kinematics.hpp"
+#include "legik/locomotion/support_polygon.hpp"
 
 namespace legik::sim {
 

@@ -1,7 +1,7 @@
 // Tests of the three controllers (17), (19), (23), the adaptive method 3 and the swing
 // distortion (25), on random quadruped-shaped matrices (nv = 18; 12 stance rows in four-leg
 // stance, 9 stance rows + 3 swing rows in three-leg stance; J_cogxy 2 rows, J_P 4 rows).
-#include "legik/balance_controller.hpp"
+#include "legik/ik/balance_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 
 #include <random>
 
-#include "legik/reference_method3.hpp"
-#include "legik/swing_distortion.hpp"
+#include "legik/ik/reference_method3.hpp"
+#include "legik/ik/swing_distortion.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace legik {

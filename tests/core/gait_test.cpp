@@ -7,10 +7,10 @@
 #include <limits>
 #include <string>
 
-#include "legik/cog_trajectory.hpp"
-#include "legik/crawl_gait.hpp"
+#include "legik/locomotion/cog_trajectory.hpp"
+#include "legik/locomotion/crawl_gait.hpp"
 #include "legik/error.hpp"
-#include "legik/support_polygon.hpp"
+#include "legik/locomotion/support_polygon.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace legik {

@@ -1,4 +1,4 @@
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "legik/model_builder.hpp"
+#include "legik/model/model_builder.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Tests of tasks, the task stack and the three resolvers (SPEC §4): theorem (15), behaviour at
 // conflicting tasks, the feedback law (24), no allocation.
-#include "legik/prioritization.hpp"
+#include "legik/ik/prioritization.hpp"
 
 #include <gtest/gtest.h>
 

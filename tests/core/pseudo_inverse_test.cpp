@@ -1,6 +1,6 @@
 // Tests of the pseudo-inverse workspace (SPEC §3): Penrose's conditions, fast path == SVD path,
 // projector properties, damped → plain as λ → 0, diagnostics, singular status, no allocation.
-#include "legik/pseudo_inverse.hpp"
+#include "legik/ik/pseudo_inverse.hpp"
 
 #include <gtest/gtest.h>
 

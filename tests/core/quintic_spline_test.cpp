@@ -1,11 +1,11 @@
 // Minimum-jerk splines and the swing-foot trajectory: boundary conditions and derivatives.
-#include "legik/quintic_spline.hpp"
+#include "legik/locomotion/quintic_spline.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "legik/swing_trajectory.hpp"
+#include "legik/locomotion/swing_trajectory.hpp"
 
 namespace legik {
 namespace {

@@ -1,5 +1,5 @@
 // Support-triangle geometry: signed edge distances, incircle, inset region.
-#include "legik/support_polygon.hpp"
+#include "legik/locomotion/support_polygon.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 #include "legik/sim/mjcf.hpp"
 #include "legik/sim/mujoco_robot.hpp"
 #include "support/kinematics_checks.hpp"

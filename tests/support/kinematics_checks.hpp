@@ -7,7 +7,7 @@
 #include <functional>
 #include <random>
 
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 
 namespace legik::testing {
 

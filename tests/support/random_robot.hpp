@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "legik/model_builder.hpp"
+#include "legik/model/model_builder.hpp"
 
 namespace legik::testing {
 

@@ -1,6 +1,6 @@
 // The paper's claims about the three controllers on LittleDog configurations of the crawl
 // (3- and 4-leg stance), through QuadrupedController: real floating-base Jacobians.
-#include "legik/quadruped_controller.hpp"
+#include "legik/locomotion/quadruped_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <random>
 
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 #include "legik/urdf/robot_description.hpp"
 #include "support/allocation_counter.hpp"
 

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "legik/error.hpp"
-#include "legik/kinematics.hpp"
+#include "legik/model/kinematics.hpp"
 #include "support/kinematics_checks.hpp"
 
 namespace legik {

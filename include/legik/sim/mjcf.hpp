@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "legik/model.hpp"
+#include "legik/model/model.hpp"
 #include "legik/urdf/robot_description.hpp"
 
 namespace legik::sim {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "legik/configuration.hpp"
-#include "legik/data.hpp"
-#include "legik/model.hpp"
+#include "legik/model/configuration.hpp"
+#include "legik/model/data.hpp"
+#include "legik/model/model.hpp"
 #include "legik/urdf/robot_description.hpp"
 
 namespace legik::sim {

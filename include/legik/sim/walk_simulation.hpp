@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "legik/crawl_gait.hpp"
-#include "legik/quadruped_controller.hpp"
+#include "legik/locomotion/crawl_gait.hpp"
+#include "legik/locomotion/quadruped_controller.hpp"
 #include "legik/sim/mjcf.hpp"
 #include "legik/sim/mujoco_robot.hpp"
 #include "legik/sim/walk_log.hpp"

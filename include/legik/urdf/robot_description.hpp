@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "legik/model.hpp"
+#include "legik/model/model.hpp"
 
 namespace legik {
 

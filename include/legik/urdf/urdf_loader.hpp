@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "legik/model.hpp"
-#include "legik/model_builder.hpp"
+#include "legik/model/model.hpp"
+#include "legik/model/model_builder.hpp"
 
 namespace legik::urdf {
 

@@ -1,5 +1,5 @@
 // An outside project: loads a URDF and computes a COG Jacobian with the installed legik.
-#include <legik/kinematics.hpp>
+#include <legik/model/kinematics.hpp>
 #include <legik/urdf/urdf_loader.hpp>
 
 #include <iostream>

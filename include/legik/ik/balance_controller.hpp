@@ -1,0 +1,136 @@
+// The three balance/locomotion controllers of SPEC §6 on plain matrices, one shared workspace:
+//
+//   Method 1 (17): q̇ = J_A# ẋ_A + N_A J_P# ẋ_P
+//   Method 2 (19): q̇ = J_B# ẋ_B + N_B J_swing# ẋ_swing + N_B N_A^λ J_P# ẋ_P
+//   Method 3 (23): q̇ = J_B# ẋ_B + N_B J_A^{#λ} ẋ_A + N_B N_A^λ J_P# ẋ_P
+//   Adaptive method 3: (23) with λ chosen each tick from σ_min of J_A (Nakamura & Hanafusa;
+//     Maciejewski & Klein; SPEC §10):
+//         λ² = λ_max² (1 − (σ_min/ε)²)   if σ_min < ε,     λ = 0 otherwise,
+//     so far from singularities it is method 3 with λ = 0, i.e. method 1 (no tracking loss),
+//     and the damping grows continuously to λ_max as J_A becomes singular.
+//
+// with J_A = [J_stance; J_swing; J_cogxy], ẋ_A = [0; ẋ_swing; ẋ_cogxy],
+//      J_B = [J_stance; J_cogxy],          ẋ_B = [0; ẋ_cogxy],
+//      J_P = [J_rpy; J_cogz],              ẋ_P = [ω_d; ż_cog].
+// In four-leg stance there is no swing block (J_A = J_B). Every Jacobian has nv = n + 6
+// columns ordered as v = [q̇_r; ṗ_b; ω_b] (SPEC §1). The stance constraints' target is 0.
+// (Internally J_A is stored as [J_stance; J_cogxy; J_swing] so that J_B is its top rows;
+// J_A# ẋ_A and N_A do not depend on the order of the rows.)
+//
+// The controllers differ only in how they combine the same pieces: the factorizations of J_A,
+// J_B, J_swing and J_P (PseudoInverse), their solve() and projectNullSpace(). Each is
+// evaluated right to left on vectors; nothing is decomposed twice, no N is formed, nothing
+// allocates after construction.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "legik/ik/pseudo_inverse.hpp"
+
+namespace legik {
+
+enum class BalanceMethod { Method1, Method2, Method3, AdaptiveMethod3 };
+
+const char* toString(BalanceMethod method);
+
+struct BalanceConfig {
+  BalanceMethod method = BalanceMethod::Method3;
+  double lambda = 0.05;      // λ of methods 2 (N_A^λ) and 3 (J_A^{#λ}, N_A^λ); the paper: 0.05
+  double epsilon = 0.05;     // adaptive method 3: σ_min(J_A) below which damping starts
+  double lambda_max = 0.05;  // adaptive method 3: λ at σ_min(J_A) = 0
+  double rank_tolerance = PseudoInverse::kDefaultTolerance;  // σ below it count as zero
+  // Report σ_min of J_A and J_B in every result (inverse iteration on the Cholesky factors,
+  // the larger part of a tick). Off: they are NaN, the undamped inversions test singularity
+  // on the Cholesky pivots only, and adaptive method 3 still computes σ_min(J_A) for its λ.
+  bool sigma_min_diagnostics = true;
+};
+
+// One tick's input. References, so the caller's matrices are read in place: bind contiguous
+// column-major matrices/vectors (MatrixXd, fixed-size Matrix, their blocks) — an expression
+// would be evaluated into a heap temporary.
+struct BalanceTasks {
+  Eigen::Ref<const Eigen::MatrixXd> stance;   // J_stance: 3·contacts × nv (12 or 9 on a quadruped)
+  Eigen::Ref<const Eigen::MatrixXd> cogxy;    // J_cogxy: 2 × nv
+  Eigen::Ref<const Eigen::MatrixXd> posture;  // J_P = [J_rpy; J_cogz]: 4 × nv
+  Eigen::Ref<const Eigen::VectorXd> cogxy_velocity;    // ẋ_cogxy: 2, e.g. from law (24)
+  Eigen::Ref<const Eigen::VectorXd> posture_velocity;  // ẋ_P = [ω_d; ż_cog]: 4
+  // J_swing: 3 × nv; 0 rows (the default) in four-leg stance.
+  Eigen::Ref<const Eigen::MatrixXd> swing = Eigen::Map<const Eigen::MatrixXd>(nullptr, 0, 0);
+  Eigen::Ref<const Eigen::VectorXd> swing_velocity =  // ẋ_swing: 3 (or 0)
+      Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
+};
+
+// The solution and its diagnostics. Construct once with nv; solve() fills it in place.
+struct BalanceResult {
+  explicit BalanceResult(int nv)
+      : qdot(Eigen::VectorXd::Zero(nv)), joint_qdot(Eigen::VectorXd::Zero(nv - 6)) {}
+
+  Eigen::VectorXd qdot;        // nv: [q̇_r; ṗ_b; ω_b]
+  Eigen::VectorXd joint_qdot;  // n = nv − 6: q̇_r, the command sent on (SPEC §6)
+  SolveStatus status = SolveStatus::Ok;  // Singular: an undamped J_A/J_B/J_swing/J_P inversion
+                                         // met a rank-deficient matrix (answer finite, via SVD)
+  BalanceMethod method = BalanceMethod::Method3;
+  double lambda = 0.0;               // λ used (0 in method 1)
+  double sigma_min_A = 0.0;          // σ_min of J_A
+  double sigma_min_B = 0.0;          // σ_min of J_B
+  double constraint_residual = 0.0;  // ‖J_stance q̇‖ (the stance task's error: its target is 0)
+  double swing_error = 0.0;          // ‖J_swing q̇ − ẋ_swing‖ (0 without swing leg)
+  double cogxy_error = 0.0;          // ‖J_cogxy q̇ − ẋ_cogxy‖
+  double posture_error = 0.0;        // ‖J_P q̇ − ẋ_P‖
+};
+
+// Row capacities; nv is the column count of every Jacobian.
+struct BalanceCapacity {
+  int nv = 18;
+  int max_stance_rows = 12;
+  int max_swing_rows = 3;
+  int max_cogxy_rows = 2;
+  int max_posture_rows = 4;
+};
+
+class BalanceController {
+ public:
+  explicit BalanceController(const BalanceCapacity& capacity, const BalanceConfig& config = {});
+
+  // Validates (throws InvalidArgument: λ, ε, λ_max, tolerance must be finite, ≥ 0, ε > 0).
+  void setConfig(const BalanceConfig& config);
+  const BalanceConfig& config() const { return config_; }
+  void setMethod(BalanceMethod method) { config_.method = method; }
+
+  // One controller tick with the configured method. No allocation. Throws InvalidArgument on
+  // inconsistent sizes (columns ≠ nv, rows above capacity, velocity sizes).
+  void solve(const BalanceTasks& tasks, BalanceResult& result);
+
+  // The factorizations of the last solve, for analysis (J_A here is [stance; cogxy; swing]).
+  const PseudoInverse& factorizationA() const { return A_; }
+  const PseudoInverse& factorizationB() const { return B_; }
+
+  // The adaptive damping law above.
+  static double adaptiveDamping(double sigma_min, double epsilon, double lambda_max);
+
+ private:
+  void load(const BalanceTasks& tasks);
+  // One function per equation; each writes q̇ (nv) and returns the status.
+  SolveStatus method1(Eigen::Ref<Eigen::VectorXd> qdot);                 // (17)
+  SolveStatus method2(double lambda, Eigen::Ref<Eigen::VectorXd> qdot);  // (19)
+  SolveStatus method3(double lambda, Eigen::Ref<Eigen::VectorXd> qdot);  // (23)
+  void evaluate(BalanceResult& result);
+
+  // The loaded desired velocities ẋ_A = [0; ẋ_cogxy; ẋ_swing], ẋ_B (its top), ẋ_swing, ẋ_P.
+  Eigen::VectorBlock<Eigen::VectorXd> xA() { return xA_.head(A_.rows()); }
+  Eigen::VectorBlock<Eigen::VectorXd> xB() { return xA_.head(B_.rows()); }
+  Eigen::VectorBlock<Eigen::VectorXd> xSwing() { return xA_.segment(B_.rows(), swing_rows_); }
+  Eigen::VectorBlock<Eigen::VectorXd> xP() { return xP_.head(posture_rows_); }
+
+  BalanceCapacity capacity_;
+  BalanceConfig config_;
+  int stance_rows_ = 0, swing_rows_ = 0, cogxy_rows_ = 0, posture_rows_ = 0;
+
+  // J_A = [J_stance; J_cogxy; J_swing] lives in A_ (J_B = its top rows, copied into B_).
+  Eigen::VectorXd xA_;  // [0; ẋ_cogxy; ẋ_swing]
+  Eigen::VectorXd xP_;  // ẋ_P
+  PseudoInverse A_, B_, swing_, P_;
+  Eigen::VectorXd term_, term2_, rows_work_;
+};
+
+}  // namespace legik

@@ -1,0 +1,48 @@
+// Swing-leg distortion, equation (25) (SPEC §7): how far the swing foot's realized velocity
+// departs from its target under methods 2 and 3, when every other target is zero:
+//
+//   E_2 = I − J_swing N_B J_swing#           (method 2: J_swing q̇ = (I − E_2) ẋ_swing)
+//   E_3 = I − J_swing N_B J_A^{#λ} S_swing   (method 3: J_swing q̇ = (I − E_3) ẋ_swing)
+//
+// with J_A = [J_stance; J_swing; J_cogxy], J_B = [J_stance; J_cogxy], and S_swing placing a
+// swing velocity in the swing rows of ẋ_A. E = 0 is perfect tracking (method 1, or method 3
+// with λ = 0 and J_A of full row rank); the paper plots ‖E_2‖_F and ‖E_3‖_F (λ = 0.05).
+// A diagnostic, but allocation-free after construction all the same.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "legik/ik/pseudo_inverse.hpp"
+
+namespace legik {
+
+struct SwingDistortionResult {
+  Eigen::Matrix3d E2 = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d E3 = Eigen::Matrix3d::Zero();
+  double norm_E2 = 0.0;  // ‖E_2‖_F
+  double norm_E3 = 0.0;  // ‖E_3‖_F
+  SolveStatus status = SolveStatus::Ok;  // of the undamped inversions of J_B and J_swing
+};
+
+class SwingDistortion {
+ public:
+  // Jacobians with nv columns; J_stance up to max_stance_rows rows, J_cogxy up to
+  // max_cogxy_rows rows; J_swing exactly 3 rows.
+  explicit SwingDistortion(int nv, int max_stance_rows = 12, int max_cogxy_rows = 2);
+  void setTolerance(double tolerance);
+
+  // Equation (25) at one configuration, with method 3's damping λ.
+  void compute(const Eigen::Ref<const Eigen::MatrixXd>& J_stance,
+               const Eigen::Ref<const Eigen::MatrixXd>& J_swing,
+               const Eigen::Ref<const Eigen::MatrixXd>& J_cogxy, double lambda,
+               SwingDistortionResult& out);
+
+ private:
+  int nv_, max_stance_rows_, max_cogxy_rows_;
+  Eigen::MatrixXd JA_, JB_;  // [J_stance; J_swing; J_cogxy], [J_stance; J_cogxy]
+  PseudoInverse A_, B_, swing_;
+  Eigen::VectorXd unit_;     // a column of S_swing
+  Eigen::MatrixXd M_;        // nv × 3
+};
+
+}  // namespace legik

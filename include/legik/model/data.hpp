@@ -1,0 +1,35 @@
+// The mutable workspace of the kinematics, sized once for a Model (as MuJoCo's mjData or
+// Pinocchio's Data). Every stage function writes here; none allocates. One Data per thread;
+// any number of threads may share one Model.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "legik/model/model.hpp"
+
+namespace legik {
+
+using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
+using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+struct Data {
+  explicit Data(const Model& model);
+
+  // forwardKinematics(): world placement of every body frame (= its joint frame) ...
+  std::vector<Eigen::Matrix3d> body_rotation;
+  std::vector<Eigen::Vector3d> body_position;
+  // ... the world axis of each body's joint (unused for the base) ...
+  std::vector<Eigen::Vector3d> joint_axis;
+  // ... and of every frame.
+  std::vector<Eigen::Matrix3d> frame_rotation;
+  std::vector<Eigen::Vector3d> frame_position;
+
+  // centerOfGravity(): world COM of each body, mass-weighted COM sum of each subtree, and the
+  // COG p_cog = Σ m_k c_k / M (6).
+  std::vector<Eigen::Vector3d> body_com;
+  std::vector<Eigen::Vector3d> subtree_com;
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();
+};
+
+}  // namespace legik
