@@ -73,6 +73,13 @@ Scenario makeScenario(std::mt19937& rng, bool three_legs, double conflict = -1.0
   return s;
 }
 
+// The equations exactly as the paper writes them: the posture level is N J_P# ẋ_P.
+BalanceConfig literal() {
+  BalanceConfig c;
+  c.posture_tracking = PostureTracking::Literal;
+  return c;
+}
+
 BalanceResult solveWith(BalanceController& c, BalanceMethod method, const Scenario& s,
                         double lambda = 0.05) {
   BalanceConfig config = c.config();
@@ -98,7 +105,7 @@ TEST(BalanceController, Method3WithZeroLambdaEqualsMethod1) {
 
 TEST(BalanceController, Method3AgreesWithTheLiteralReferenceImplementation) {
   std::mt19937 rng(2);
-  BalanceController controller(BalanceCapacity{});
+  BalanceController controller(BalanceCapacity{}, literal());
   for (double conflict : {-1.0, 1e-2, 0.0}) {
     for (double lambda : {0.0, 0.01, 0.05, 0.3}) {
       for (bool three_legs : {true, false}) {
@@ -117,7 +124,7 @@ TEST(BalanceController, Method3AgreesWithTheLiteralReferenceImplementation) {
 
 TEST(BalanceController, Methods1And2AgreeWithTheirLiteralEquations) {
   std::mt19937 rng(3);
-  BalanceController controller(BalanceCapacity{});
+  BalanceController controller(BalanceCapacity{}, literal());
   using reference::dampedPseudoInverse;
   using reference::nullSpaceProjector;
   using reference::pseudoInverse;
@@ -314,7 +321,7 @@ TEST(SwingDistortion, ShrinksAsLambdaShrinks) {
 TEST(SwingDistortion, PredictsTheSwingTrackingOfMethods2And3) {
   // With zero COG and posture targets: J_swing q̇ = (I − E) ẋ_swing.
   std::mt19937 rng(13);
-  BalanceController controller(BalanceCapacity{});
+  BalanceController controller(BalanceCapacity{}, literal());
   SwingDistortion distortion(kNv, 9);
   SwingDistortionResult out;
   Scenario s = makeScenario(rng, true, 0.1);
@@ -327,6 +334,18 @@ TEST(SwingDistortion, PredictsTheSwingTrackingOfMethods2And3) {
   const VectorXd q3 = solveWith(controller, BalanceMethod::Method3, s, lambda).qdot;
   EXPECT_LT((s.swing * q2 - (Eigen::Matrix3d::Identity() - out.E2) * x).norm(), 1e-9);
   EXPECT_LT((s.swing * q3 - (Eigen::Matrix3d::Identity() - out.E3) * x).norm(), 1e-9);
+
+  // Method 2's joint-columns reading of J_swing#: the same identity with its own E_2, which
+  // differs from the literal one (the test would pass by accident otherwise).
+  BalanceConfig joints = controller.config();
+  joints.method2_swing = SwingInverse::JointColumns;
+  controller.setConfig(joints);
+  SwingDistortionResult out_joints;
+  distortion.compute(s.stance, s.swing, s.cogxy, lambda, out_joints, true);
+  const VectorXd q2j = solveWith(controller, BalanceMethod::Method2, s, lambda).qdot;
+  EXPECT_LT((s.swing * q2j - (Eigen::Matrix3d::Identity() - out_joints.E2) * x).norm(), 1e-9);
+  EXPECT_GT((out_joints.E2 - out.E2).norm(), 1e-3);
+  EXPECT_EQ(out_joints.E3, out.E3);
 }
 
 TEST(BalanceController, NoHeapAllocationAcrossMethodsAndContactSwitches) {
@@ -381,6 +400,42 @@ TEST(BalanceController, SigmaMinDiagnosticsOffGivesTheSameCommand) {
   const BalanceResult r = solveWith(without, BalanceMethod::Method1, singular);
   EXPECT_EQ(r.status, SolveStatus::Singular);
   EXPECT_TRUE(r.qdot.allFinite());
+}
+
+TEST(BalanceController, CompensatedPostureMeetsThePostureTaskWhereTheLiteralFormDoesNot) {
+  // Random tasks leave nv − rows(J_A) = 18 − 14 = 4 free directions for the 4 posture rows, so
+  // J_P q̇ = ẋ_P is feasible below the higher levels: the compensated form must meet it to
+  // round-off, with the same higher-level solution; the literal N J_P# ẋ_P generically does not.
+  std::mt19937 rng(21);
+  BalanceController literal_controller(BalanceCapacity{}, literal());
+  BalanceController compensated(BalanceCapacity{});
+  ASSERT_EQ(compensated.config().posture_tracking, PostureTracking::Compensated);
+  BalanceConfig undamped = compensated.config();
+  undamped.posture_damping = 0.0;
+  compensated.setConfig(undamped);
+  for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method2, BalanceMethod::Method3}) {
+    for (bool three_legs : {true, false}) {
+      const Scenario s = makeScenario(rng, three_legs);
+      const double lambda = method == BalanceMethod::Method1 ? 0.0 : 0.05;
+      const BalanceResult lit = solveWith(literal_controller, method, s, lambda);
+      const BalanceResult com = solveWith(compensated, method, s, lambda);
+      const double scale = 1.0 + s.posture_velocity.norm();
+      EXPECT_LT((s.posture * com.qdot - s.posture_velocity).norm(), 1e-9 * scale) << toString(method);
+      EXPECT_GT((s.posture * lit.qdot - s.posture_velocity).norm(), 1e-3 * scale) << toString(method);
+      // Same priorities: stance and COG (J_B) are untouched by the posture level.
+      EXPECT_LT((s.JB() * (com.qdot - lit.qdot)).norm(), 1e-9 * scale) << toString(method);
+      // Method 1 compensated is the recursive form (14) at its last level.
+      if (method == BalanceMethod::Method1) {
+        using reference::nullSpaceProjector;
+        using reference::pseudoInverse;
+        const VectorXd upper = pseudoInverse(s.JA()) * s.xA();
+        const Eigen::MatrixXd NA = nullSpaceProjector(s.JA());
+        const VectorXd recursive =
+            upper + pseudoInverse(s.posture * NA) * (s.posture_velocity - s.posture * upper);
+        EXPECT_LT((com.qdot - recursive).norm(), 1e-9 * std::max(1.0, recursive.norm()));
+      }
+    }
+  }
 }
 
 }  // namespace

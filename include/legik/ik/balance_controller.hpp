@@ -33,6 +33,34 @@ enum class BalanceMethod { Method1, Method2, Method3, AdaptiveMethod3 };
 
 const char* toString(BalanceMethod method);
 
+// How the lowest level, the posture task J_P (attitude and COG height), enters every method.
+// Each method's last term is N J_P# y with N its projector chain (N_A in (17), N_B N_A^λ in
+// (19) and (23)), which keeps the posture out of the higher levels' way.
+//  - Literal: y = ẋ_P, as the equations read. Then J_P q̇ = J_P q̇_upper + J_P N J_P# ẋ_P ≠ ẋ_P:
+//    the upper levels' motion leaks into the attitude uncorrected (the COG shift rolls and yaws
+//    the base, as the minimum-norm J_A# mixes base rotation into it) and J_P N J_P# scales
+//    the feedback down. Measured on LittleDog: ±0.13 rad of yaw per cycle and a base that
+//    sinks 2 cm in 8 cycles, then falls.
+//  - Compensated: y solves (J_P N J_P#) y = ẋ_P − J_P q̇_upper (a 4 × 4 system, damped by
+//    posture_damping), so J_P q̇ = ẋ_P whenever the null space leaves room for it. Same
+//    projector, same priorities; for N = N_A it is exactly the recursive form (14) at the last
+//    level, since N J_P# (J_P N J_P#)⁻¹ = N J_Pᵀ (J_P N J_Pᵀ)⁻¹ = (J_P N)#.
+enum class PostureTracking { Literal, Compensated };
+
+const char* toString(PostureTracking tracking);
+
+// Which J_swing# method 2 (19) inverts. FloatingBase: the full floating-base foot Jacobian, the
+// literal reading; its minimum-norm J_swing# ẋ_swing moves mostly the (light-to-move) base,
+// which N_B then cancels, so on LittleDog only ~2 % of the commanded swing velocity reaches the
+// foot (E_2 ≈ 0.97 I) and the foot barely lifts. JointColumns: J_swing with its base columns
+// zeroed, i.e. the foot's velocity relative to the base, inverted over the joints alone (on a
+// tree only the swing leg's joints): the swing leg moves the foot, N_B then removes what would
+// disturb the stance and the COG. This reading lifts the foot and tracks it "not that well",
+// as the paper's Fig. 3 shows method 2. The rest of (19) is unchanged.
+enum class SwingInverse { FloatingBase, JointColumns };
+
+const char* toString(SwingInverse reading);
+
 struct BalanceConfig {
   BalanceMethod method = BalanceMethod::Method3;
   double lambda = 0.05;      // λ of methods 2 (N_A^λ) and 3 (J_A^{#λ}, N_A^λ); the paper: 0.05
@@ -43,6 +71,9 @@ struct BalanceConfig {
   // the larger part of a tick). Off: they are NaN, the undamped inversions test singularity
   // on the Cholesky pivots only, and adaptive method 3 still computes σ_min(J_A) for its λ.
   bool sigma_min_diagnostics = true;
+  PostureTracking posture_tracking = PostureTracking::Compensated;
+  SwingInverse method2_swing = SwingInverse::FloatingBase;  // method 2's reading of J_swing#
+  double posture_damping = 0.01;  // λ of the compensated 4 × 4 solve (J_P N J_P# ≈ I: negligible)
 };
 
 // One tick's input. References, so the caller's matrices are read in place: bind contiguous
@@ -110,6 +141,9 @@ class BalanceController {
 
  private:
   void load(const BalanceTasks& tasks);
+  // The lowest level, shared by the three methods: q̇ += N J_P# y (see PostureTracking), with
+  // N = N_A (through_B false) or N_B N_A^λ (true), A_ factorized with the method's damping.
+  void addPosture(bool through_B, Eigen::Ref<Eigen::VectorXd> qdot);
   // One function per equation; each writes q̇ (nv) and returns the status.
   SolveStatus method1(Eigen::Ref<Eigen::VectorXd> qdot);                 // (17)
   SolveStatus method2(double lambda, Eigen::Ref<Eigen::VectorXd> qdot);  // (19)
@@ -130,7 +164,9 @@ class BalanceController {
   Eigen::VectorXd xA_;  // [0; ẋ_cogxy; ẋ_swing]
   Eigen::VectorXd xP_;  // ẋ_P
   PseudoInverse A_, B_, swing_, P_;
-  Eigen::VectorXd term_, term2_, rows_work_;
+  PseudoInverse posture_gain_;  // J_P N J_P# (compensated posture)
+  Eigen::MatrixXd posture_basis_, identity_P_;  // N J_P# (nv × posture rows), I
+  Eigen::VectorXd term_, term2_, rows_work_, posture_input_;
 };
 
 }  // namespace legik

@@ -31,11 +31,13 @@ class SwingDistortion {
   explicit SwingDistortion(int nv, int max_stance_rows = 12, int max_cogxy_rows = 2);
   void setTolerance(double tolerance);
 
-  // Equation (25) at one configuration, with method 3's damping λ.
+  // Equation (25) at one configuration, with method 3's damping λ. `joint_columns_swing`:
+  // E_2 for method 2's JointColumns reading (J_swing# of J_swing with its base columns zeroed,
+  // see SwingInverse); E_3 is unaffected.
   void compute(const Eigen::Ref<const Eigen::MatrixXd>& J_stance,
                const Eigen::Ref<const Eigen::MatrixXd>& J_swing,
                const Eigen::Ref<const Eigen::MatrixXd>& J_cogxy, double lambda,
-               SwingDistortionResult& out);
+               SwingDistortionResult& out, bool joint_columns_swing = false);
 
  private:
   int nv_, max_stance_rows_, max_cogxy_rows_;

@@ -20,6 +20,14 @@ const char* toString(BalanceMethod method) {
   return "unknown";
 }
 
+const char* toString(PostureTracking tracking) {
+  return tracking == PostureTracking::Literal ? "literal" : "compensated";
+}
+
+const char* toString(SwingInverse reading) {
+  return reading == SwingInverse::FloatingBase ? "floating_base" : "joint_columns";
+}
+
 namespace {
 
 void requireNonNegative(const char* name, double value) {
@@ -66,6 +74,11 @@ BalanceController::BalanceController(const BalanceCapacity& capacity, const Bala
   P_.reserve(capacity.max_posture_rows, nv);
   term_.setZero(nv);
   term2_.setZero(nv);
+  const int rows_P = capacity.max_posture_rows;
+  posture_gain_.reserve(rows_P, rows_P);
+  posture_basis_.setZero(nv, rows_P);
+  identity_P_ = Eigen::MatrixXd::Identity(rows_P, rows_P);
+  posture_input_.setZero(rows_P);
   rows_work_.setZero(std::max(rows_A, capacity.max_posture_rows));
   setConfig(config);
 }
@@ -75,6 +88,7 @@ void BalanceController::setConfig(const BalanceConfig& config) {
   requireNonNegative("lambda_max", config.lambda_max);
   requireNonNegative("rank_tolerance", config.rank_tolerance);
   requireNonNegative("epsilon", config.epsilon);
+  requireNonNegative("posture_damping", config.posture_damping);
   if (config.epsilon == 0.0) throw InvalidArgument("BalanceConfig: epsilon must be > 0");
   config_ = config;
   for (PseudoInverse* p : {&A_, &B_, &swing_, &P_}) p->setTolerance(config.rank_tolerance);
@@ -127,47 +141,68 @@ void BalanceController::load(const BalanceTasks& t) {
   }
 }
 
+void BalanceController::addPosture(bool through_B, Eigen::Ref<Eigen::VectorXd> qdot) {
+  const int rows = posture_rows_;
+  if (rows == 0) return;
+  if (config_.posture_tracking == PostureTracking::Literal) {
+    P_.solve(xP(), term_);                            // J_P# ẋ_P
+    A_.projectNullSpace(term_, term_);                // N_A J_P# ẋ_P
+    if (through_B) B_.projectNullSpace(term_, term_); // N_B N_A^λ J_P# ẋ_P
+    qdot += term_;
+    return;
+  }
+  // Compensated: the columns of N J_P#, then y from (J_P N J_P#) y = ẋ_P − J_P q̇_upper.
+  auto basis = posture_basis_.leftCols(rows);
+  P_.solveMatrix(identity_P_.topLeftCorner(rows, rows), basis);  // J_P#
+  A_.projectNullSpaceLeft(basis, basis);                          // N_A^λ J_P#
+  if (through_B) B_.projectNullSpaceLeft(basis, basis);           // N_B N_A^λ J_P#
+  auto gain = posture_gain_.beginMatrix(rows, rows);
+  gain.noalias() = P_.matrix() * basis;
+  posture_gain_.endMatrix();
+  posture_gain_.factorize(config_.posture_damping);
+  auto residual = rows_work_.head(rows);
+  residual = xP();
+  residual.noalias() -= P_.matrix() * qdot;
+  posture_gain_.solve(residual, posture_input_.head(rows));
+  qdot.noalias() += basis * posture_input_.head(rows);
+}
+
 // Method 1, equation (17):  q̇ = J_A# ẋ_A + N_A J_P# ẋ_P.
 SolveStatus BalanceController::method1(Eigen::Ref<Eigen::VectorXd> qdot) {
   const SolveStatus status = worst(A_.factorize(0.0), P_.factorize(0.0));
-  P_.solve(xP(), term_);                // J_P# ẋ_P
-  A_.projectNullSpace(term_, term_);    // N_A J_P# ẋ_P
   A_.solve(xA(), qdot);                 // J_A# ẋ_A
-  qdot += term_;
+  addPosture(false, qdot);              // + N_A J_P# ẋ_P
   return status;
 }
 
-// Method 2, equation (19):  q̇ = J_B# ẋ_B + N_B J_swing# ẋ_swing + N_B N_A^λ J_P# ẋ_P,
-// evaluated as J_B# ẋ_B + N_B (J_swing# ẋ_swing + N_A^λ J_P# ẋ_P): N_B applied once.
+// Method 2, equation (19):  q̇ = J_B# ẋ_B + N_B J_swing# ẋ_swing + N_B N_A^λ J_P# ẋ_P.
 SolveStatus BalanceController::method2(double lambda, Eigen::Ref<Eigen::VectorXd> qdot) {
   SolveStatus status = worst(B_.factorize(0.0), worst(A_.factorize(lambda), P_.factorize(0.0)));
-  P_.solve(xP(), term_);                // J_P# ẋ_P
-  A_.projectNullSpace(term_, term_);    // N_A^λ J_P# ẋ_P
+  B_.solve(xB(), qdot);                 // J_B# ẋ_B
   if (swing_rows_ > 0) {
-    swing_.setMatrix(A_.matrix().middleRows(B_.rows(), swing_rows_));
+    auto Js = swing_.beginMatrix(swing_rows_, capacity_.nv);
+    Js = A_.matrix().middleRows(B_.rows(), swing_rows_);
+    if (config_.method2_swing == SwingInverse::JointColumns) Js.rightCols<6>().setZero();
+    swing_.endMatrix();
     swing_.analyze(Analysis::SigmaMin);
     status = worst(status, swing_.factorize(0.0));
     swing_.solve(xSwing(), term2_);     // J_swing# ẋ_swing
-    term_ += term2_;
+    B_.projectNullSpace(term2_, term2_);  // N_B J_swing# ẋ_swing
+    qdot += term2_;
   }
-  B_.projectNullSpace(term_, term_);    // N_B (…)
-  B_.solve(xB(), qdot);                 // J_B# ẋ_B
-  qdot += term_;
+  addPosture(true, qdot);               // + N_B N_A^λ J_P# ẋ_P
   return status;
 }
 
-// Method 3, equation (23):  q̇ = J_B# ẋ_B + N_B J_A^{#λ} ẋ_A + N_B N_A^λ J_P# ẋ_P,
-// evaluated as J_B# ẋ_B + N_B (J_A^{#λ} ẋ_A + N_A^λ J_P# ẋ_P): N_B applied once.
+// Method 3, equation (23):  q̇ = J_B# ẋ_B + N_B J_A^{#λ} ẋ_A + N_B N_A^λ J_P# ẋ_P.
 SolveStatus BalanceController::method3(double lambda, Eigen::Ref<Eigen::VectorXd> qdot) {
   const SolveStatus status =
       worst(B_.factorize(0.0), worst(A_.factorize(lambda), P_.factorize(0.0)));
-  P_.solve(xP(), term_);                // J_P# ẋ_P
-  A_.projectNullSpace(term_, term_);    // N_A^λ J_P# ẋ_P
-  A_.solve(xA(), term2_);               // J_A^{#λ} ẋ_A
-  term_ += term2_;
-  B_.projectNullSpace(term_, term_);    // N_B (…)
   B_.solve(xB(), qdot);                 // J_B# ẋ_B
-  qdot += term_;
+  A_.solve(xA(), term2_);               // J_A^{#λ} ẋ_A
+  B_.projectNullSpace(term2_, term2_);  // N_B J_A^{#λ} ẋ_A
+  qdot += term2_;
+  addPosture(true, qdot);               // + N_B N_A^λ J_P# ẋ_P
   return status;
 }
 

@@ -25,7 +25,7 @@ void SwingDistortion::setTolerance(double tolerance) {
 void SwingDistortion::compute(const Eigen::Ref<const Eigen::MatrixXd>& J_stance,
                               const Eigen::Ref<const Eigen::MatrixXd>& J_swing,
                               const Eigen::Ref<const Eigen::MatrixXd>& J_cogxy, double lambda,
-                              SwingDistortionResult& out) {
+                              SwingDistortionResult& out, bool joint_columns_swing) {
   const int ns = static_cast<int>(J_stance.rows()), nc = static_cast<int>(J_cogxy.rows());
   if (ns > max_stance_rows_ || nc > max_cogxy_rows_ || J_swing.rows() != 3 ||
       J_stance.cols() != nv_ || J_swing.cols() != nv_ || J_cogxy.cols() != nv_) {
@@ -45,7 +45,10 @@ void SwingDistortion::compute(const Eigen::Ref<const Eigen::MatrixXd>& J_stance,
   // suffices); the damped J_A needs no analysis.
   B_.setMatrix(JB_.topRows(ns + nc));
   B_.analyze(Analysis::SigmaMin);
-  swing_.setMatrix(J_swing);
+  auto Js = swing_.beginMatrix(3, nv_);
+  Js = J_swing;
+  if (joint_columns_swing) Js.rightCols<6>().setZero();
+  swing_.endMatrix();
   swing_.analyze(Analysis::SigmaMin);
   out.status = worst(B_.factorize(0.0), swing_.factorize(0.0));
   A_.setMatrix(JA_.topRows(ns + 3 + nc));

@@ -66,7 +66,9 @@ const BalanceResult& QuadrupedController::solve(const QuadrupedReferences& refs)
   solver_.solve(tasks, result_);
   distortion_computed_ = compute_distortion_ && swinging;
   if (distortion_computed_)
-    distortion_solver_.compute(stance_.topRows(stance_rows_), swing_, cogxy_, solver_.config().lambda, distortion_);
+    // The λ this tick applied (adaptive method 3 chooses it per tick), and method 2's reading.
+    distortion_solver_.compute(stance_.topRows(stance_rows_), swing_, cogxy_, result_.lambda, distortion_,
+                               solver_.config().method2_swing == SwingInverse::JointColumns);
   else
     distortion_ = SwingDistortionResult{};
   return result_;
