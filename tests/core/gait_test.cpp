@@ -255,10 +255,53 @@ TEST(CrawlGait, ReplanningFromASlippedFootMovesTheCogAndKeepsTheMargin) {
   EXPECT_GE(stabilityMargin(measured_tri, gait.cogHold(n)), p.stability_margin - 1e-9);
   EXPECT_GE(minSwingMargin(gait, 1e-3), p.stability_margin - 1e-9);
   expectCogIsC2(gait);
-  // The slipped leg's next swing starts where the foot really is and still steps one stride.
+  // The slipped leg's next swing starts where the foot really is and lands on its nominal
+  // foothold, where it would have landed without the slip: the error does not carry on.
   const int next = n + 1;
   ASSERT_EQ(s.swingLeg(next), leg);
-  EXPECT_LT((gait.target(next) - (feet[leg] + slip + p.stride * Eigen::Vector3d::UnitX())).norm(), 1e-15);
+  EXPECT_LT((gait.swing(next).evaluate(s.liftOffTime(next)).position - (feet[leg] + slip)).norm(), 1e-15);
+  EXPECT_LT((gait.target(next) - nominal.target(next)).norm(), 1e-15);
+  EXPECT_LT((gait.target(next) - (feet[leg] + p.stride * Eigen::Vector3d::UnitX())).norm(), 1e-15);
+  EXPECT_EQ(gait.degradation().reduced_margins, 0);
+}
+
+TEST(CrawlGait, FootholdsDoNotAccumulateSlip) {
+  // A 500 Hz loop in which every stance foot slips 2 mm outward at the start of each quarter
+  // and the swing foot tracks its spline. Touch-downs still land on the nominal footholds: the
+  // last step of each leg ends at its initial position + cycles × stride, slips or not (before,
+  // targets were lift-off + stride, and the slips added up).
+  GaitParameters p;
+  p.cycles = 6;
+  const FootPositions feet = littleDogFeet();
+  CrawlGait gait(p, feet);
+  const GaitSchedule& s = gait.schedule();
+  FootPositions measured = feet;
+  std::vector<Eigen::Vector3d> targets(s.quarterCount());  // each swing's target at its lift-off
+  int last_phase = -2;
+  for (int k = 0; k * 0.002 < s.endTime() + 0.1; ++k) {
+    const double t = k * 0.002;
+    const GaitPhase ph = gait.phase(t);
+    const bool new_quarter = ph.kind == PhaseKind::Shift && ph.index != last_phase;
+    last_phase = ph.index;
+    for (int leg = 0; leg < 4; ++leg) {
+      if (ph.kind == PhaseKind::Swing && ph.swing_leg == leg)
+        measured[leg] = gait.foot(leg, t).position;
+      else if (new_quarter)
+        measured[leg].y() += (measured[leg].y() > 0 ? 0.002 : -0.002);
+    }
+    gait.update(t, measured);
+    if (ph.kind == PhaseKind::Swing) targets[ph.quarter] = gait.target(ph.quarter);
+  }
+  int checked = 0;
+  for (int n = s.quarterCount() - 4; n < s.quarterCount(); ++n) {
+    const int leg = s.swingLeg(n);
+    const Eigen::Vector3d expected = feet[leg] + p.cycles * p.stride * Eigen::Vector3d::UnitX();
+    EXPECT_LT((targets[n] - expected).norm(), 1e-12) << "leg " << leg;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
+  // The slips were real: the last stance feet measured are off their footholds by ≥ 2 mm.
+  EXPECT_GT(std::abs(measured[s.swingLeg(0)].y() - feet[s.swingLeg(0)].y()), 0.0019);
 }
 
 TEST(CrawlGait, ReplanDuringASwingKeepsTheCurrentSwingAndHold) {
@@ -331,15 +374,39 @@ TEST(CrawlGait, BadParametersThrow) {
   expectInvalid(GaitParameters{}, bad, "foot 2 position must be finite");
 }
 
-TEST(CrawlGait, ImpossibleReplanThrowsAndKeepsThePlan) {
+TEST(CrawlGait, ADegenerateReplanDegradesInsteadOfThrowing) {
+  // While walking, measured feet can make a triangle too small for the margin (a shove, a
+  // slip): re-planning must not throw out of the control loop; it plans what it can and says so.
   CrawlGait gait(GaitParameters{}, littleDogFeet());
   const double t = gait.schedule().shiftStart(1);
-  const Eigen::Vector2d hold = gait.cogHold(1);
+  const Eigen::Vector2d hold_before = gait.cogHold(0);
   FootPositions f = gait.footholds(1);
   f[0] = f[2];  // two stance feet on top of each other: a degenerate triangle
-  EXPECT_THROW(gait.replan(t, f), InvalidArgument);
-  EXPECT_EQ(gait.cogHold(1), hold);
-  EXPECT_NE(gait.footholds(1)[0], f[0]);
+  EXPECT_NO_THROW(gait.replan(t, f));
+  EXPECT_EQ(gait.cogHold(1), hold_before);  // nothing better to do than stay where it is
+  EXPECT_EQ(gait.degradation().reduced_margins, 1);
+  EXPECT_EQ(gait.degradation().smallest_margin, 0.0);
+  EXPECT_TRUE(gait.cogHold(2).allFinite());
+
+  // A narrow but real triangle: the margin shrinks to half its inradius, and the hold keeps it.
+  CrawlGait narrow(GaitParameters{}, littleDogFeet());
+  FootPositions g = narrow.footholds(1);
+  const int swing = narrow.schedule().swingLeg(1);
+  for (Eigen::Vector3d& foot : g) foot.y() *= 0.15;  // stance squeezed to 15 % of its width
+  narrow.replan(t, g);
+  const Triangle2d tri = supportTriangle(g, swing);
+  ASSERT_LT(inradius(tri), GaitParameters{}.stability_margin);
+  EXPECT_NEAR(narrow.degradation().smallest_margin, 0.5 * inradius(tri), 1e-12);
+  EXPECT_GE(stabilityMargin(tri, narrow.cogHold(1)), 0.5 * inradius(tri) - 1e-12);
+
+  // Non-finite measurements keep the plan.
+  CrawlGait kept(GaitParameters{}, littleDogFeet());
+  const Eigen::Vector2d hold = kept.cogHold(1);
+  FootPositions bad = kept.footholds(1);
+  bad[3].z() = std::nan("");
+  EXPECT_NO_THROW(kept.replan(t, bad));
+  EXPECT_EQ(kept.cogHold(1), hold);
+  EXPECT_EQ(kept.degradation().rejected_measurements, 1);
 }
 
 TEST(CrawlGait, QueriesAndUpdateDoNotAllocate) {

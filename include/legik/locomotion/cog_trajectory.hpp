@@ -36,14 +36,20 @@ class CogTrajectory {
   // before evaluating. Allocates here only.
   CogTrajectory(const GaitSchedule& schedule, const Eigen::Vector2d& start);
 
+  // Throws InvalidArgument ("impossible gait: support triangle of legs 0, 1, 2 in quarter 3 has
+  // inradius 0.01 < margin 0.015") if a triangle of quarters ≥ from_quarter cannot hold the
+  // margin. Validation, for construction: plan() itself never throws.
+  void requireMargin(int from_quarter, std::span<const FootPositions> feet_at_quarter) const;
+
   // Re-plans the holds H_n for n ≥ from_quarter and the final stand point from
   // feet_at_quarter[n] = the four feet during quarter n (n = 0..Q; index Q = after the last
   // swing). H_{from_quarter − 1} (where the COG rests when quarter from_quarter begins) is kept,
-  // so re-planning at a shift start stays C². Allocation-free.
-  // Throws InvalidArgument ("impossible gait: support triangle of legs 0, 1, 2 in quarter 3 has
-  // inradius 0.01 < margin 0.015") if a triangle cannot hold the margin; the plan is then
-  // unchanged. Precondition: feet_at_quarter.size() == Q + 1.
-  void plan(int from_quarter, std::span<const FootPositions> feet_at_quarter);
+  // so re-planning at a shift start stays C². Allocation-free and never throws, for use while
+  // walking: a triangle too small for params.stability_margin (measured feet after a shove or
+  // a slip) gets the margin it can hold, half its inradius; a degenerate one (inradius ≈ 0)
+  // keeps the previous hold. Returns the smallest margin planned (m), to be reported.
+  // Precondition: feet_at_quarter.size() == Q + 1.
+  double plan(int from_quarter, std::span<const FootPositions> feet_at_quarter);
 
   // Desired COG xy (world) at time t, with its velocity and acceleration. Allocation-free.
   SplinePoint2d evaluate(double t) const;

@@ -1,13 +1,21 @@
 // A static crawl of a quadruped on flat ground, straight ahead (+x): the schedule, the planned
 // footholds, the swing-foot splines and the COG trajectory, re-planned from measured feet.
 //
+// Footholds are the paper's "predefined foot targets": the initial stance stepped forward by
+// one stride per cycle, fixed at construction. A swing starts where its foot really is and
+// lands on its nominal foothold, so a foot that slipped during its stance is put back at its
+// next step and errors do not accumulate from cycle to cycle (re-planning touch-downs from the
+// measured lift-off point instead made LittleDog's stance widen by 3 mm per foot and cycle,
+// until it fell after 8–12 cycles). The COG plan uses the measured stance feet.
+//
 // Use from a controller (500 Hz):
 //   CrawlGait gait(params, measured_feet);            // plans the whole walk; allocates
 //   each tick:  gait.update(t, measured_feet);         // re-plans at phase boundaries only
 //               GaitPhase ph = gait.phase(t);          // stance mask / swing leg
 //               SplinePoint2d c = gait.cog(t);         // COG xy task (pos, vel, acc)
 //               if (ph.kind == PhaseKind::Swing) SplinePoint3d f = gait.foot(ph.swing_leg, t);
-// Every query, and update()/replan() unless they throw, is allocation-free.
+// Every query, update() and replan() is allocation-free, and update()/replan() never throw:
+// what they had to give up is counted in degradation().
 #pragma once
 
 #include <Eigen/Core>
@@ -20,6 +28,13 @@
 #include "legik/locomotion/swing_trajectory.hpp"
 
 namespace legik {
+
+// What re-planning from measured feet had to give up while walking, instead of throwing.
+struct GaitDegradation {
+  int rejected_measurements = 0;  // re-plans skipped because a measured foot was not finite
+  int reduced_margins = 0;        // re-plans whose triangles could not hold the full margin
+  double smallest_margin = 0.0;   // m, smallest COG margin planned (the parameter's if none reduced)
+};
 
 class CrawlGait {
  public:
@@ -35,6 +50,7 @@ class CrawlGait {
   // Calls replan(t, measured_feet) when t has entered a new phase since the last call (or
   // construction); returns whether it re-planned. Call it every tick, before the queries.
   bool update(double t, const FootPositions& measured_feet);
+  const GaitDegradation& degradation() const { return degradation_; }
 
   // Re-plans everything not yet started from the measured feet (world). Meant for phase
   // boundaries (update() calls it there):
@@ -43,9 +59,11 @@ class CrawlGait {
   //  - in a swing of quarter n: the current swing and hold are kept (the airborne foot's
   //    measurement is not a foothold); quarters > n start from the measured stance feet and
   //    this swing's planned target;
+  //  - every later swing lands on its nominal foothold;
   //  - in the final shift: the final stand point becomes the measured feet's centroid.
   // Called inside a shift, it changes that shift's target (a jump); hence "at boundaries".
-  // Throws InvalidArgument (plan unchanged) on non-finite feet or an impossible triangle.
+  // Never throws: non-finite feet keep the plan; a triangle too small for the margin gets a
+  // smaller one (CogTrajectory::plan); both are counted in degradation().
   void replan(double t, const FootPositions& measured_feet);
 
   // --- Queries (allocation-free) ---
@@ -60,7 +78,7 @@ class CrawlGait {
   // Planned feet during quarter n (0 ≤ n ≤ Q; Q = after the last swing): stance footholds and
   // the swing leg's lift-off point. Quarters already started hold the measured feet used.
   const FootPositions& footholds(int quarter) const { return feet_[quarter]; }
-  // Touch-down target of the swing of quarter n: lift-off foothold + stride x̂.
+  // Touch-down target of the swing of quarter n: its leg's nominal foothold.
   Eigen::Vector3d target(int quarter) const { return feet_[quarter + 1][schedule_.swingLeg(quarter)]; }
   // COG hold point during the swing of quarter n (−1: start, Q: final stand point).
   const Eigen::Vector2d& cogHold(int quarter) const { return cog_.holdPoint(quarter); }
@@ -70,13 +88,15 @@ class CrawlGait {
   double plannedForwardDistance(int cycles) const { return schedule_.forwardDistance(cycles); }
 
  private:
-  // Fills scratch_[from..Q] from scratch_[from] by stepping each swing leg by one stride.
+  // Fills scratch_[from+1..Q] from scratch_[from]: each swing leg to its nominal foothold.
   void predictFrom(int from);
 
   GaitSchedule schedule_;
+  std::vector<FootPositions> nominal_;  // nominal_[n]: the initial stance, stepped n quarters
   std::vector<FootPositions> feet_;     // feet_[n], n = 0..Q
   std::vector<FootPositions> scratch_;  // same size: the candidate plan during replan()
   CogTrajectory cog_;
+  GaitDegradation degradation_;
   int last_phase_ = -1;
 };
 

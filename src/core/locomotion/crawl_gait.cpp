@@ -1,5 +1,6 @@
 #include "legik/locomotion/crawl_gait.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <utility>
 
@@ -22,7 +23,8 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet)
 CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet,
                      const Eigen::Vector2d& cog_start)
     : schedule_(params),
-      feet_(schedule_.quarterCount() + 1, feet),
+      nominal_(schedule_.quarterCount() + 1, feet),
+      feet_(nominal_),
       scratch_(feet_),
       cog_(schedule_, cog_start) {
   validateFeet(feet, "initial feet");
@@ -31,20 +33,31 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet,
     os << "gait: cog_start must be finite, got (" << cog_start.x() << ", " << cog_start.y() << ")";
     throw InvalidArgument(os.str());
   }
+  for (int n = 0; n < schedule_.quarterCount(); ++n) {
+    nominal_[n + 1] = nominal_[n];
+    nominal_[n + 1][schedule_.swingLeg(n)].x() += schedule_.parameters().stride;  // flat ground, straight ahead
+  }
+  cog_.requireMargin(0, nominal_);  // validation: the walk itself only degrades
+  degradation_.smallest_margin = params.stability_margin;
   replan(-1.0, feet);
   last_phase_ = -1;
 }
 
 void CrawlGait::predictFrom(int from) {
-  const double stride = schedule_.parameters().stride;
   for (int n = from; n < schedule_.quarterCount(); ++n) {
+    const int leg = schedule_.swingLeg(n);
     scratch_[n + 1] = scratch_[n];
-    scratch_[n + 1][schedule_.swingLeg(n)].x() += stride;  // flat ground, straight ahead
+    scratch_[n + 1][leg] = nominal_[n + 1][leg];
   }
 }
 
 void CrawlGait::replan(double t, const FootPositions& measured_feet) {
-  validateFeet(measured_feet, "measured feet");
+  for (const Eigen::Vector3d& f : measured_feet) {
+    if (!f.allFinite()) {
+      ++degradation_.rejected_measurements;
+      return;
+    }
+  }
   const GaitPhase ph = schedule_.phaseAt(t);
   const int q_count = schedule_.quarterCount();
   if (ph.quarter > q_count) return;  // standing after the walk: nothing left to plan
@@ -60,7 +73,11 @@ void CrawlGait::replan(double t, const FootPositions& measured_feet) {
     scratch_[from] = measured_feet;
   }
   predictFrom(from);
-  cog_.plan(from, scratch_);  // throws before changing anything if a triangle is too small
+  const double margin = cog_.plan(from, scratch_);
+  if (margin < schedule_.parameters().stability_margin) {
+    ++degradation_.reduced_margins;
+    degradation_.smallest_margin = std::min(degradation_.smallest_margin, margin);
+  }
   std::swap(feet_, scratch_);
 }
 
