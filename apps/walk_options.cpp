@@ -1,6 +1,7 @@
 #include "walk_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -24,6 +25,14 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--stride", o.stride, "Forward step of each foot per cycle [m] (default: the robot's)");
   cmd.add_option("--lift", o.lift, "Swing foot lift [m] (default: the robot's)");
   cmd.add_option("--margin", o.margin, "COG stability margin inside the support triangle [m]");
+  cmd.add_option("--push", o.pushes, "Push the base: T,FX,FY,DURATION (s, N, N, s); repeatable")->take_all();
+  cmd.add_option("--friction", o.friction, "Floor friction coefficient (default: the robot's)");
+  cmd.add_option("--method2-swing", o.method2_swing,
+                 "Method 2's J_swing#: floating_base (the literal reading) | joint_columns (the leg's joints)")
+      ->capture_default_str();
+  cmd.add_option("--posture", o.posture,
+                 "Posture level of every method: compensated (J_P q̇ = ẋ_P held) | literal (N J_P# ẋ_P as written)")
+      ->capture_default_str();
   cmd.add_option("--out", o.out, "Output folder (CSV, JSON summary, figures)")->capture_default_str();
   cmd.add_flag("!--no-figures", o.figures, "Do not plot the figures");
   cmd.add_flag("!--no-physics-floor", o.physics_floor, "Do not time MuJoCo replaying the torques alone");
@@ -35,6 +44,18 @@ BalanceMethod parseMethod(const std::string& name) {
   if (name == "method3" || name == "3") return BalanceMethod::Method3;
   if (name == "adaptive" || name == "adaptive_method3") return BalanceMethod::AdaptiveMethod3;
   throw InvalidArgument("unknown controller '" + name + "' (choose method1, method2, method3 or adaptive)");
+}
+
+sim::Push parsePush(const std::string& text) {
+  double v[4];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &tail) != 4)
+    throw InvalidArgument("--push takes T,FX,FY,DURATION (four numbers), got '" + text + "'");
+  sim::Push push;
+  push.start = v[0];
+  push.force = Eigen::Vector3d(v[1], v[2], 0.0);
+  push.duration = v[3];
+  return push;  // WalkSettings::validate() checks the values
 }
 
 sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method) {
@@ -56,6 +77,18 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   if (o.stride) s.gait.stride = *o.stride;
   if (o.lift) s.gait.lift_height = *o.lift;
   if (o.margin) s.gait.stability_margin = *o.margin;
+  for (const std::string& p : o.pushes) s.pushes.push_back(parsePush(p));
+  if (o.friction) {
+    if (!std::isfinite(*o.friction) || *o.friction <= 0 || *o.friction > 10)
+      throw InvalidArgument("--friction must be in (0, 10], got " + std::to_string(*o.friction));
+    s.floor_friction = *o.friction;
+  }
+  if (o.method2_swing == "floating_base") s.controller.method2_swing = SwingInverse::FloatingBase;
+  else if (o.method2_swing == "joint_columns") s.controller.method2_swing = SwingInverse::JointColumns;
+  else throw InvalidArgument("unknown --method2-swing '" + o.method2_swing + "' (choose floating_base or joint_columns)");
+  if (o.posture == "compensated") s.controller.posture_tracking = PostureTracking::Compensated;
+  else if (o.posture == "literal") s.controller.posture_tracking = PostureTracking::Literal;
+  else throw InvalidArgument("unknown --posture '" + o.posture + "' (choose compensated or literal)");
   s.validate();
   return s;
 }

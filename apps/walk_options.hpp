@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "legik/sim/walk_simulation.hpp"
 
@@ -19,6 +20,10 @@ struct WalkOptions {
   int cycles = 3;
   // Unset: the robot description's value.
   std::optional<double> period, stride, lift, margin;
+  std::vector<std::string> pushes;          // "T,FX,FY,DURATION" each
+  std::optional<double> friction;            // floor friction (default: the robot's)
+  std::string method2_swing = "floating_base";  // floating_base | joint_columns
+  std::string posture = "compensated";       // compensated | literal
   std::string out = "out";
   bool figures = true;
   bool physics_floor = true;
@@ -26,6 +31,8 @@ struct WalkOptions {
 
 void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller);
 BalanceMethod parseMethod(const std::string& name);
+// "T,FX,FY,DURATION" (s, N, N, s) → a push on the base; InvalidArgument naming the text otherwise.
+sim::Push parsePush(const std::string& text);
 // The settings for a run of `method`; validates everything (InvalidArgument on bad values).
 sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method);
 // Runs a walk, measures the physics floor, writes <out>/<name>.csv; returns the metrics.

@@ -12,9 +12,24 @@ double median(std::vector<double> xs) {
   std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
   return xs[xs.size() / 2];
 }
+
+// Heading (yaw) frame coordinates of each foot relative to the feet's centroid.
+std::array<Eigen::Vector2d, 4> stanceShape(const WalkSample& s) {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector3d& f : s.foot) centroid += 0.25 * f.head<2>();
+  const double c = std::cos(s.base_rpy.z()), sn = std::sin(s.base_rpy.z());
+  std::array<Eigen::Vector2d, 4> shape;
+  for (int leg = 0; leg < 4; ++leg) {
+    const Eigen::Vector2d d = s.foot[leg].head<2>() - centroid;
+    shape[leg] = {c * d.x() + sn * d.y(), -sn * d.x() + c * d.y()};
+  }
+  return shape;
+}
+
 }  // namespace
 
-WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<int, 4>& knees, int method) {
+WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<int, 4>& knees, int method,
+                           double touchdown_force) {
   WalkMetrics m;
   if (log.empty()) return m;
   m.duration = log.back().t - log.front().t;
@@ -23,11 +38,17 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
   int lf_n = 0, e_n = 0, saturated = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
   std::vector<double> knee_changes;
-  // Ticks within ±2 of a 4→3 switch belong to that switch; the rest are "elsewhere".
+  // Ticks within ±2 of a contact switch (a lift-off 4→3 or a touch-down 3→4: the swing leg
+  // changes) belong to that switch; the rest are "elsewhere".
   std::vector<bool> near_switch(log.size(), false);
   for (size_t i = 0; i < log.size(); ++i)
-    if (log[i].lift_off)
+    if (log[i].lift_off || (i > 0 && log[i].swing_leg != log[i - 1].swing_leg))
       for (size_t k = (i >= 2 ? i - 2 : 0); k <= std::min(log.size() - 1, i + 2); ++k) near_switch[k] = true;
+  // Stance slip: each foot's displacement from where its current stance began.
+  std::array<Eigen::Vector2d, 4> anchor;
+  anchor.fill(Eigen::Vector2d::Zero());
+  std::array<bool, 4> in_stance{};
+  long stance_ticks = 0, unloaded_ticks = 0;
 
   for (size_t i = 0; i < log.size(); ++i) {
     const WalkSample& s = log[i];
@@ -69,7 +90,22 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
       }
     }
     if (hasFallen(s.base_position.z(), s.base_rpy, log.front().base_position.z())) m.fell = true;
+    for (int leg = 0; leg < 4; ++leg) {
+      if (!s.stance[leg]) {
+        in_stance[leg] = false;
+        continue;
+      }
+      if (!in_stance[leg]) anchor[leg] = s.foot[leg].head<2>();
+      in_stance[leg] = true;
+      m.stance_slip_max = std::max(m.stance_slip_max, (s.foot[leg].head<2>() - anchor[leg]).norm());
+      ++stance_ticks;
+      if (s.contact_force[leg] < touchdown_force) ++unloaded_ticks;
+    }
   }
+  m.stance_contact_lost = stance_ticks ? static_cast<double>(unloaded_ticks) / stance_ticks : 0.0;
+  const std::array<Eigen::Vector2d, 4> first = stanceShape(log.front()), last = stanceShape(log.back());
+  for (int leg = 0; leg < 4; ++leg) m.final_stance_error = std::max(m.final_stance_error, (last[leg] - first[leg]).norm());
+  m.final_height_error = std::abs(log.back().base_position.z() - log.front().base_position.z());
   m.cog_rms = std::sqrt(cog_sq / log.size());
   m.lf_swing_z_rms = lf_n ? std::sqrt(lf_sq / lf_n) : 0.0;
   m.mean_E = e_n ? e_sum / e_n : 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -16,6 +17,14 @@ namespace {
 Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+}
+
+void setBaseForce(const mjModel*, mjData* d, int base_body, const Eigen::Vector3d& force) {
+  mjtNum* f = d->xfrc_applied + 6 * base_body;
+  for (int k = 0; k < 3; ++k) {
+    f[k] = force[k];
+    f[3 + k] = 0.0;  // MuJoCo applies it at the body's centre of mass: no torque
+  }
 }
 
 void requireFinitePositive(double x, const char* what) {
@@ -47,6 +56,13 @@ void WalkSettings::validate() const {
     throw InvalidArgument("walk: the control period must be a whole number of physics steps");
   for (double g : {gains.cog_xy, gains.swing, gains.cog_height, gains.orientation})
     if (!std::isfinite(g) || g < 0) throw InvalidArgument("walk: task gains must be finite and >= 0");
+  for (const Push& push : pushes) {
+    if (!std::isfinite(push.start) || push.start < 0 || !push.force.allFinite() || !std::isfinite(push.duration) ||
+        push.duration <= 0)
+      throw InvalidArgument("walk: a push needs a finite start >= 0, a finite force and a duration > 0");
+    if (push.force.norm() > 1e4) throw InvalidArgument("walk: a push of more than 1e4 N is not a disturbance");
+  }
+  if (!std::isfinite(floor_friction)) throw InvalidArgument("walk: floor friction must be finite");
   legik::validate(gait);
 }
 
@@ -61,6 +77,7 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   }
   SceneOptions scene;
   scene.timestep = settings_.physics_dt;
+  scene.floor_friction = settings_.floor_friction;
   mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
   controller_ = std::make_unique<QuadrupedController>(model_, feet_, settings_.controller, settings_.gains);
   checkReach();
@@ -118,6 +135,7 @@ void WalkSimulation::servo(const Eigen::VectorXd& q_desired, const Eigen::Vector
     torque_[j] = std::clamp(torque_[j], -torque_limit_[j], torque_limit_[j]);
   }
   mujoco_->setTorques(torque_);
+  applyPushes(sample != nullptr);
   torques_.push_back(torque_);
   for (int k = 0; k < substeps_; ++k) mj_step(mujoco_->mjModelPtr(), mujoco_->mjDataPtr());
   if (sample) {
@@ -144,6 +162,18 @@ void WalkSimulation::settle() {
   t_ = 0.0;
   log_.reserve(static_cast<size_t>((end_time_ + 1) * settings_.control_rate));
   torques_.reserve(torques_.size() + log_.capacity());
+  pushes_applied_.reserve(torques_.capacity());
+}
+
+void WalkSimulation::applyPushes(bool walking) {
+  // The force acts over the control period that starts at t_ (held for its physics substeps);
+  // logged per tick so that the physics-floor replay applies it too.
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  if (walking)
+    for (const Push& push : settings_.pushes)
+      if (t_ >= push.start && t_ < push.start + push.duration) force += push.force;
+  setBaseForce(mujoco_->mjModelPtr(), mujoco_->mjDataPtr(), mujoco_->baseBody(), force);
+  pushes_applied_.push_back(force);
 }
 
 bool WalkSimulation::fallen() const {
@@ -254,10 +284,19 @@ WalkMetrics WalkSimulation::run() {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int method = settings_.controller.method == BalanceMethod::Method1 ? 1
                    : settings_.controller.method == BalanceMethod::Method2 ? 2 : 3;
-  WalkMetrics metrics = computeMetrics(log_, knees_, method);
+  WalkMetrics metrics = computeMetrics(log_, knees_, method, settings_.touchdown_force);
+  const GaitDegradation& degraded = gait_->degradation();
+  metrics.gait_reduced_margins = degraded.reduced_margins;
+  metrics.gait_rejected_measurements = degraded.rejected_measurements;
+  metrics.gait_smallest_margin = degraded.smallest_margin;
   metrics.controller = toString(settings_.controller.method);
   metrics.lambda = method == 1 ? 0.0 : settings_.controller.lambda;
   metrics.fell = fallen() || metrics.fell;
+  if (metrics.fell) {
+    char end[48];
+    std::snprintf(end, sizeof end, "fell at t = %.2f s", t_);
+    metrics.end = end;
+  }
   metrics.planned_distance = gait_->plannedForwardDistance(settings_.gait.cycles);
   metrics.wall_time = wall;
   metrics.real_time_factor = (settings_.settle_time + t_) / wall;
@@ -273,8 +312,10 @@ double WalkSimulation::replayTorques() const {
   std::vector<int> actuator(n);
   for (int j = 0; j < n; ++j) actuator[j] = mj_name2id(m, mjOBJ_ACTUATOR, model_.jointName(j).c_str());
   const auto start = std::chrono::steady_clock::now();
-  for (const Eigen::VectorXd& tau : torques_) {
+  for (size_t tick = 0; tick < torques_.size(); ++tick) {
+    const Eigen::VectorXd& tau = torques_[tick];
     for (int j = 0; j < n; ++j) d->ctrl[actuator[j]] = tau[j];
+    setBaseForce(m, d, mujoco_->baseBody(), pushes_applied_[tick]);
     for (int k = 0; k < substeps_; ++k) mj_step(m, d);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

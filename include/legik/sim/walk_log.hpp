@@ -38,13 +38,29 @@ struct WalkMetrics {
   double min_stability_margin = 0.0;                // m, over swings
   double lf_swing_z_rms = 0.0, lf_swing_z_max = 0.0;  // m, left-front swing foot z error
   std::vector<double> switch_jumps;                 // rad/s: largest knee q̇ change at each 4→3 switch
-  double switch_jump_max = 0.0;
-  double median_knee_change = 0.0;                  // rad/s: median tick-to-tick change elsewhere
-  double switch_jump_ratio = 0.0;                   // switch_jump_max / median_knee_change
+  double switch_jump_max = 0.0;                     // rad/s: the primary figure (absolute, Figs. 4–5)
+  double median_knee_change = 0.0;                  // rad/s: median tick-to-tick change away from
+                                                    // every contact switch (4→3 and 3→4)
+  double switch_jump_ratio = 0.0;                   // switch_jump_max / median_knee_change (secondary)
   double mean_E = 0.0, max_E = 0.0;                 // ‖E‖_F of the method (E_2 for 2, E_3 for 3, 0 for 1)
   double peak_joint_qdot = 0.0;                     // rad/s
   double saturated_share = 0.0;                     // of ticks
-  double max_constraint_residual = 0.0;
+  double max_constraint_residual = 0.0;             // ‖J_stance q̇‖ of the command: 0 by construction
+  // What "the stance feet held" means in the simulation: the largest horizontal displacement of
+  // any foot during one stance (from its first stance tick), and the share of stance ticks whose
+  // foot carried less than the touch-down force.
+  double stance_slip_max = 0.0;                     // m
+  double stance_contact_lost = 0.0;                 // share of stance ticks
+  // At the end of the walk: the largest horizontal offset of a foot from its nominal place in
+  // the stance (relative to the feet's centroid, in the body's heading frame, against the first
+  // tick's), and |base height − its height at the first tick|.
+  double final_stance_error = 0.0;                  // m
+  double final_height_error = 0.0;                  // m
+  // What the gait had to give up while walking (CrawlGait::degradation()), and how it ended.
+  int gait_reduced_margins = 0;
+  int gait_rejected_measurements = 0;
+  double gait_smallest_margin = 0.0;                // m, smallest COG margin planned
+  std::string end = "finished";                     // "finished" or "fell at t = … s"
   double wall_time = 0.0, real_time_factor = 0.0;
   double physics_floor_time = 0.0, floor_ratio = 0.0;  // MuJoCo alone replaying the torques
 };
@@ -55,7 +71,9 @@ inline bool hasFallen(double base_height, const Eigen::Vector3d& rpy, double sta
   return base_height < 0.5 * standing_height || std::abs(rpy.x()) > 0.6 || std::abs(rpy.y()) > 0.6;
 }
 
-// `knee_joints`: joint indices of the knees (leg order); `method` 1, 2 or 3 selects which ‖E‖.
-WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<int, 4>& knee_joints, int method);
+// `knee_joints`: joint indices of the knees (leg order); `method` 1, 2 or 3 selects which ‖E‖;
+// `touchdown_force`: N, the contact force that counts as a foot carrying load.
+WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<int, 4>& knee_joints, int method,
+                           double touchdown_force);
 
 }  // namespace legik::sim

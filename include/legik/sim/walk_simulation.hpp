@@ -17,6 +17,14 @@
 
 namespace legik::sim {
 
+// A disturbance: a constant force at the base's centre of mass (world, N) from `start` for `duration` s
+// of gait time (`legik walk --push T,FX,FY,DURATION`).
+struct Push {
+  double start = 0.0;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  double duration = 0.1;
+};
+
 struct WalkSettings {
   BalanceConfig controller;        // method and λ
   TaskGains gains;
@@ -29,6 +37,8 @@ struct WalkSettings {
   // Log ‖E_2‖_F, ‖E_3‖_F (a diagnostic costing three more factorizations) on every N-th tick
   // of the swings, NaN on the others; 0: never. 5 = 100 Hz, enough for Fig. 6.
   int distortion_every = 5;
+  std::vector<Push> pushes;        // disturbances on the base while walking
+  double floor_friction = -1.0;    // < 0: the robot description's
 
   // Defaults for a robot: its description's gait settings.
   static WalkSettings forRobot(const RobotDescription& robot);
@@ -64,6 +74,7 @@ class WalkSimulation {
   void servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample);
   void record(const QuadrupedReferences& refs, const BalanceResult& result, WalkSample& s);
   bool fallen() const;
+  void applyPushes(bool walking);
   void checkReach() const;
 
   RobotDescription robot_;
@@ -87,6 +98,7 @@ class WalkSimulation {
   std::vector<WalkSample> log_;
   std::vector<Eigen::VectorXd> torques_;  // per control tick, for the replay
   mutable bool replay_matches_ = false;
+  std::vector<Eigen::Vector3d> pushes_applied_;  // per control tick, for the replay
 };
 
 }  // namespace legik::sim
