@@ -53,7 +53,7 @@ struct Frame {
 
 namespace detail {
 
-// Internal (not API): the few numbers per body that the kinematics' hot loops read, packed
+// Internal (not API): the few numbers per body that the kinematics' and dynamics' hot loops read, packed
 // without Body's strings and limits so that a whole model fits in a handful of cache lines
 // and the loops need no lookups into side tables. Copies of Body's fields plus the derived
 // fast-path facts; written once by ModelBuilder.
@@ -62,6 +62,9 @@ struct KinematicBody {
   Eigen::Vector3d origin_translation;
   Eigen::Vector3d axis;
   Eigen::Vector3d com;
+  // Rotational inertia about the body origin (not the COM), body frame: I_com + m(|c|² I − c cᵀ).
+  // The dynamics (dynamics.cpp) reference every body at its origin, where the joint sits.
+  Eigen::Matrix3d inertia_origin;
   double mass;
   double subtree_mass;
   int parent;              // -1 for the base

@@ -236,7 +236,9 @@ Model ModelBuilder::build() const {
     std::int8_t kind = -1;
     for (int k = 0; k < 3; ++k)
       if ((b.axis - Eigen::Vector3d::Unit(k)).norm() < 1e-15) kind = static_cast<std::int8_t>(k);
-    model.kinematic_bodies_.push_back({b.origin_rotation, b.origin_translation, b.axis, b.com, b.mass,
+    const Eigen::Matrix3d inertia_origin =
+        b.inertia + b.mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() - b.com * b.com.transpose());
+    model.kinematic_bodies_.push_back({b.origin_rotation, b.origin_translation, b.axis, b.com, inertia_origin, b.mass,
                                        model.subtree_mass_[i], b.parent, kind,
                                        b.joint_type == JointType::Revolute,
                                        (b.origin_rotation - Eigen::Matrix3d::Identity()).norm() < 1e-15});
