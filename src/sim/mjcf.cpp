@@ -1,5 +1,6 @@
 #include "legik/sim/mjcf.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <charconv>
@@ -22,6 +23,18 @@ std::string vec(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y())
 std::string quat(const Eigen::Matrix3d& R) {
   const Eigen::Quaterniond q(R);
   return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+
+// A diagonal inertia as fullinertia; any other in its principal axes (quat + diaginertia), so
+// that MuJoCo need not diagonalize it: its compile-time eigen solver leaves errors of ~1e-7 of
+// the inertia (measured on the hexapod's merged torso), Eigen's are ~1e-16.
+std::string inertia(const Eigen::Matrix3d& I) {
+  if (I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 2) == 0.0)
+    return "fullinertia=\"" + num(I(0, 0)) + " " + num(I(1, 1)) + " " + num(I(2, 2)) + " 0 0 0\"";
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) *= -1.0;  // a rotation, not a reflection
+  return "quat=\"" + quat(axes) + "\" diaginertia=\"" + vec(eig.eigenvalues()) + "\"";
 }
 
 struct Writer {
@@ -49,9 +62,7 @@ struct Writer {
     // MuJoCo refuses a moving body without mass: a massless legik body gets a negligible one.
     const double mass = B.mass > 0 ? B.mass : 1e-9;
     const Eigen::Matrix3d I = B.mass > 0 ? B.inertia : Eigen::Matrix3d(1e-12 * Eigen::Matrix3d::Identity());
-    out << pad << "  <inertial pos=\"" << vec(B.com) << "\" mass=\"" << num(mass) << "\" fullinertia=\"" << num(I(0, 0))
-        << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " " << num(I(0, 1)) << " " << num(I(0, 2)) << " "
-        << num(I(1, 2)) << "\"/>\n";
+    out << pad << "  <inertial pos=\"" << vec(B.com) << "\" mass=\"" << num(mass) << "\" " << inertia(I) << "/>\n";
     visuals(b, pad + "  ");
     for (size_t leg = 0; leg < foot_frames.size(); ++leg) {
       const Frame& f = model.frame(foot_frames[leg]);
