@@ -98,6 +98,47 @@ void MujocoRobot::convertJacobian(const mjtNum* jac, Eigen::Ref<Matrix3X> J) con
   J.middleCols<3>(n + 3) = Jm.middleCols<3>(base_dof_ + 3) * R.transpose();
 }
 
+Eigen::Matrix3d MujocoRobot::baseRotation() const {
+  const mjtNum* quat = d_->qpos + base_qpos_ + 3;
+  return Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+}
+
+void MujocoRobot::writeVelocityTo(const Eigen::Ref<const Eigen::VectorXd>& v, mjtNum* out) const {
+  const int n = model_.jointCount();
+  for (int j = 0; j < n; ++j) out[dof_[j]] = v[j];
+  const Eigen::Vector3d w_body = baseRotation().transpose() * v.segment<3>(n + 3);
+  for (int k = 0; k < 3; ++k) {
+    out[base_dof_ + k] = v[n + k];
+    out[base_dof_ + 3 + k] = w_body[k];
+  }
+}
+
+void MujocoRobot::writeVelocity(const Eigen::Ref<const Eigen::VectorXd>& v) const { writeVelocityTo(v, d_->qvel); }
+
+void MujocoRobot::writeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& a) const { writeVelocityTo(a, d_->qacc); }
+
+void MujocoRobot::convertGeneralizedForce(const mjtNum* force, Eigen::Ref<Eigen::VectorXd> tau) const {
+  const int n = model_.jointCount();
+  for (int j = 0; j < n; ++j) tau[j] = force[dof_[j]];
+  // Tᵀ of the ω block R_bᵀ is R_b: the body-frame moment back in world coordinates.
+  const Eigen::Map<const Eigen::Vector3d> linear(force + base_dof_), moment_body(force + base_dof_ + 3);
+  tau.segment<3>(n) = linear;
+  tau.segment<3>(n + 3) = baseRotation() * moment_body;
+}
+
+void MujocoRobot::convertMassMatrix(const mjtNum* full, Eigen::Ref<Eigen::MatrixXd> M) const {
+  // T as a dense nv × nv matrix (joint columns are unit vectors at their dofs), then Tᵀ M_mj T:
+  // a test and benchmark helper, not a hot path.
+  const int n = model_.jointCount(), nv = m_->nv;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(nv, nv);
+  for (int j = 0; j < n; ++j) T(dof_[j], j) = 1.0;
+  T.block<3, 3>(base_dof_, n).setIdentity();
+  T.block<3, 3>(base_dof_ + 3, n + 3) = baseRotation().transpose();
+  using RowMajor = Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajor> Mm(full, nv, nv);
+  M = T.transpose() * Mm * T;
+}
+
 void MujocoRobot::setTorques(const Eigen::Ref<const Eigen::VectorXd>& tau) const {
   for (int j = 0; j < model_.jointCount(); ++j) d_->ctrl[actuator_[j]] = tau[j];
 }

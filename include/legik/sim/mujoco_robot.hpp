@@ -38,6 +38,19 @@ class MujocoRobot {
   // current base orientation (ω_body = R_bᵀ ω_world).
   void convertJacobian(const mjtNum* jac, Eigen::Ref<Matrix3X> J) const;
 
+  // Dynamics. At a given q, MuJoCo's velocity is a fixed linear map of legik's, v_mj = T(q) v:
+  // joints permuted, ṗ_b kept, ω_body = R_bᵀ ω_b (R_b from qpos's quaternion). Accelerations map
+  // by the same T, with no Ṫv term: d/dt (R_bᵀ ω) = R_bᵀ ω̇ + Ṙ_bᵀ ω = R_bᵀ ω̇ − R_bᵀ [ω]× ω = R_bᵀ ω̇
+  // (Ṙ_b = [ω]× R_b), and p̈_b is p̈_b. Forces are dual (τ_mjᵀ v_mj = τᵀ v), so τ = Tᵀ τ_mj,
+  // h = Tᵀ h_mj and M = Tᵀ M_mj T.
+  // v → qvel, and a → qacc (same map).
+  void writeVelocity(const Eigen::Ref<const Eigen::VectorXd>& v) const;
+  void writeAcceleration(const Eigen::Ref<const Eigen::VectorXd>& a) const;
+  // A MuJoCo generalized force (m->nv, e.g. mj_rne's result or qfrc_bias) as legik's τ = Tᵀ τ_mj.
+  void convertGeneralizedForce(const mjtNum* force, Eigen::Ref<Eigen::VectorXd> tau) const;
+  // A dense MuJoCo mass matrix (m->nv × m->nv, as mj_fullM writes it) as legik's Tᵀ M_mj T.
+  void convertMassMatrix(const mjtNum* full, Eigen::Ref<Eigen::MatrixXd> M) const;
+
   // Joint torques (legik joint order) into the motors' controls.
   void setTorques(const Eigen::Ref<const Eigen::VectorXd>& tau) const;
   // Normal force of the floor on each foot (legik leg order), from the contacts.
@@ -51,6 +64,10 @@ class MujocoRobot {
   const Model& model_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
+  // R_b from qpos's quaternion (valid without mj_kinematics).
+  Eigen::Matrix3d baseRotation() const;
+  void writeVelocityTo(const Eigen::Ref<const Eigen::VectorXd>& v, mjtNum* out) const;
+
   int base_body_ = -1, base_qpos_ = -1, base_dof_ = -1;
   std::vector<int> qpos_, dof_, actuator_, foot_sites_, foot_geoms_;
 };
