@@ -73,6 +73,12 @@ if(LEGIK_BUILD_SIM)
     LEGIK_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_walk.py")
 endif()
 
+# ---------------------------------------------------------------- the Python module (pybind11)
+include(cmake/legik_python.cmake)
+if(LEGIK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # ---------------------------------------------------------------- package config
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/legikConfig.cmake.in

@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev liborocos-kdl-dev                            # tests, benchmarks, peer
   libcli11-dev nlohmann-json3-dev     # command line, robot description / summaries
   ffmpeg python3-matplotlib           # video, figures
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,18 @@
+// The legik Python module (_legik), one bind function per layer of the C++ library. Each lives
+// in its own file and adds its classes and functions to the module; module.cpp calls them in
+// dependency order (a layer's types must be registered before the layers that use them).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace legik::python {
+
+namespace py = pybind11;
+
+void bindModel(pybind11::module_& m);        // model_bindings.cpp: Model, Data, Configuration, kinematics
+void bindIk(pybind11::module_& m);           // ik_bindings.cpp: pseudo-inverse, tasks, resolvers, balance
+void bindLocomotion(pybind11::module_& m);   // locomotion_bindings.cpp: gait parameters, quadruped tick
+void bindUrdf(pybind11::module_& m);         // urdf_bindings.cpp: URDF models, robot descriptions
+void bindSim(pybind11::module_& m);          // sim_bindings.cpp: the MuJoCo walk
+
+}  // namespace legik::python

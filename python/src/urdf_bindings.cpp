@@ -1,0 +1,55 @@
+// URDF models and robot descriptions (legik/urdf/).
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "legik/urdf/robot_description.hpp"
+#include "legik/urdf/urdf_loader.hpp"
+
+namespace legik::python {
+
+void bindUrdf(py::module_& m) {
+  m.def("load_urdf", [](const std::string& path) { return urdf::loadModel(path); }, py::arg("path"),
+        "a Model from a URDF file (raises ModelError naming the file and the problem)");
+
+  py::class_<LegDescription>(m, "LegDescription")
+      .def_readwrite("name", &LegDescription::name)
+      .def_readwrite("foot_link", &LegDescription::foot_link)
+      .def_readwrite("foot_offset", &LegDescription::foot_offset)
+      .def_readwrite("knee_joint", &LegDescription::knee_joint);
+  py::class_<ServoSettings>(m, "ServoSettings")
+      .def_readwrite("kp", &ServoSettings::kp)
+      .def_readwrite("kd", &ServoSettings::kd)
+      .def_readwrite("armature", &ServoSettings::armature);
+  py::class_<GaitDefaults>(m, "GaitDefaults")
+      .def_readwrite("period", &GaitDefaults::period)
+      .def_readwrite("stride", &GaitDefaults::stride)
+      .def_readwrite("lift", &GaitDefaults::lift)
+      .def_readwrite("margin", &GaitDefaults::margin)
+      .def_readwrite("swing_order", &GaitDefaults::swing_order);
+
+  // List and dict fields (legs, stance, torque_limit_overrides) are copies: assign them whole.
+  py::class_<RobotDescription>(m, "RobotDescription",
+                               "a *.robot.json beside its URDF: feet, leg order, stance, servos, gait defaults")
+      .def_static("load", &RobotDescription::load, py::arg("path"),
+                  "raises ModelError 'FILE: problem' for a missing file, bad JSON, a missing or mistyped field")
+      .def("build_model", &RobotDescription::buildModel, "the URDF model plus one frame per foot, '<leg>_foot'")
+      .def("foot_frames", &RobotDescription::footFrames, py::arg("model"), "frame index of each foot, in leg order")
+      .def("stance_joints", &RobotDescription::stanceJoints, py::arg("model"), "stance angles in the model's joint order")
+      .def("torque_limits", &RobotDescription::torqueLimits, py::arg("model"), "torque limit per joint, model order")
+      .def_readwrite("name", &RobotDescription::name)
+      .def_readwrite("source", &RobotDescription::source)
+      .def_readwrite("urdf_path", &RobotDescription::urdf_path)
+      .def_readwrite("legs", &RobotDescription::legs)
+      .def_readwrite("foot_radius", &RobotDescription::foot_radius)
+      .def_readwrite("stance", &RobotDescription::stance, "joint name -> stance angle")
+      .def_readwrite("servo", &RobotDescription::servo)
+      .def_readwrite("torque_limit_overrides", &RobotDescription::torque_limits, "joint name -> limit overriding the URDF")
+      .def_readwrite("friction", &RobotDescription::friction)
+      .def_readwrite("gait", &RobotDescription::gait)
+      .def("__repr__", [](const RobotDescription& r) {
+        return "<legik.RobotDescription '" + r.name + "' from " + r.source + ">";
+      });
+}
+
+}  // namespace legik::python

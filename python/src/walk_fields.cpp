@@ -1,0 +1,197 @@
+#include "walk_fields.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <type_traits>
+
+#include "legik/error.hpp"
+
+namespace legik::python {
+
+namespace {
+
+using sim::WalkMetrics;
+using sim::WalkSample;
+using sim::WalkSettings;
+
+// ------------------------------------------------------------------ settings
+template <class T>
+T castSetting(const std::string& name, py::handle value) {
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::type_error("walk: setting '" + name + "' cannot take " + std::string(py::str(py::type::handle_of(value))));
+  }
+}
+
+// A WalkSettings field, or a field of one of its members (settings.gait.stride).
+template <class T>
+SettingField setting(std::string name, T WalkSettings::*field) {
+  return {name, [field](const WalkSettings& s) { return py::cast(s.*field); },
+          [name, field](WalkSettings& s, py::handle v) { s.*field = castSetting<T>(name, v); }};
+}
+template <class S, class T>
+SettingField setting(std::string name, S WalkSettings::*outer, T S::*field) {
+  return {name, [outer, field](const WalkSettings& s) { return py::cast(s.*outer.*field); },
+          [name, outer, field](WalkSettings& s, py::handle v) { s.*outer.*field = castSetting<T>(name, v); }};
+}
+
+// ------------------------------------------------------------------ log columns
+// How one field value lays out in the stacked array: its trailing shape and its scalars.
+template <class T>
+struct Layout {  // scalars: double, int, bool
+  using Scalar = T;
+  static std::vector<py::ssize_t> shape(const T&) { return {}; }
+  static void write(const T& v, Scalar* out) { *out = v; }
+};
+template <>
+struct Layout<Eigen::Vector3d> {
+  using Scalar = double;
+  static std::vector<py::ssize_t> shape(const Eigen::Vector3d&) { return {3}; }
+  static void write(const Eigen::Vector3d& v, double* out) { Eigen::Map<Eigen::Vector3d>{out} = v; }
+};
+template <>
+struct Layout<Eigen::VectorXd> {
+  using Scalar = double;
+  static std::vector<py::ssize_t> shape(const Eigen::VectorXd& v) { return {v.size()}; }
+  static void write(const Eigen::VectorXd& v, double* out) { Eigen::Map<Eigen::VectorXd>(out, v.size()) = v; }
+};
+template <class E, std::size_t N>
+struct Layout<std::array<E, N>> {  // per leg: (N, ...)
+  using Scalar = typename Layout<E>::Scalar;
+  static std::vector<py::ssize_t> shape(const std::array<E, N>& a) {
+    std::vector<py::ssize_t> s = {static_cast<py::ssize_t>(N)};
+    for (py::ssize_t d : Layout<E>::shape(a[0])) s.push_back(d);
+    return s;
+  }
+  static void write(const std::array<E, N>& a, Scalar* out) {
+    const py::ssize_t each = elementSize(a[0]);
+    for (std::size_t k = 0; k < N; ++k) Layout<E>::write(a[k], out + k * each);
+  }
+  static py::ssize_t elementSize(const E& e) {
+    py::ssize_t n = 1;
+    for (py::ssize_t d : Layout<E>::shape(e)) n *= d;
+    return n;
+  }
+};
+
+template <class T>
+SampleField column(std::string name, T WalkSample::*field) {
+  return {name, [name, field](const std::vector<WalkSample>& log) -> py::object {
+            using L = Layout<T>;
+            std::vector<py::ssize_t> shape = {static_cast<py::ssize_t>(log.size())};
+            const std::vector<py::ssize_t> each = log.empty() ? std::vector<py::ssize_t>{} : L::shape(log[0].*field);
+            shape.insert(shape.end(), each.begin(), each.end());
+            py::ssize_t stride = 1;
+            for (py::ssize_t d : each) stride *= d;
+            py::array_t<typename L::Scalar> out(shape);
+            auto* p = out.mutable_data();
+            for (std::size_t t = 0; t < log.size(); ++t) {
+              if (L::shape(log[t].*field) != each)
+                throw InvalidArgument("walk log: field '" + name + "' changes size at tick " + std::to_string(t));
+              L::write(log[t].*field, p + t * stride);
+            }
+            return out;
+          }};
+}
+
+template <class T>
+MetricField metric(std::string name, T WalkMetrics::*field) {
+  return {name, [field](const WalkMetrics& m) { return py::cast(m.*field); }};
+}
+
+}  // namespace
+
+// One line per field. The names are the C++ field names (with the CLI's option names for the
+// settings it has: lambda, lambda_max, epsilon, period, stride, lift, margin).
+#define LEGIK_METRIC(field) metric(#field, &WalkMetrics::field)
+#define LEGIK_SAMPLE(field) column(#field, &WalkSample::field)
+
+const std::vector<SettingField>& settingFields() {
+  static const std::vector<SettingField> fields = {
+      setting("lambda", &WalkSettings::controller, &BalanceConfig::lambda),
+      setting("lambda_max", &WalkSettings::controller, &BalanceConfig::lambda_max),
+      setting("epsilon", &WalkSettings::controller, &BalanceConfig::epsilon),
+      setting("rank_tolerance", &WalkSettings::controller, &BalanceConfig::rank_tolerance),
+      setting("sigma_min_diagnostics", &WalkSettings::controller, &BalanceConfig::sigma_min_diagnostics),
+      setting("cog_xy_gain", &WalkSettings::gains, &TaskGains::cog_xy),
+      setting("swing_gain", &WalkSettings::gains, &TaskGains::swing),
+      setting("cog_height_gain", &WalkSettings::gains, &TaskGains::cog_height),
+      setting("orientation_gain", &WalkSettings::gains, &TaskGains::orientation),
+      setting("period", &WalkSettings::gait, &GaitParameters::period),
+      setting("swing_order", &WalkSettings::gait, &GaitParameters::swing_order),
+      setting("stride", &WalkSettings::gait, &GaitParameters::stride),
+      setting("lift", &WalkSettings::gait, &GaitParameters::lift_height),
+      setting("swing_fraction", &WalkSettings::gait, &GaitParameters::swing_fraction),
+      setting("margin", &WalkSettings::gait, &GaitParameters::stability_margin),
+      setting("cog_centering", &WalkSettings::gait, &GaitParameters::cog_centering),
+      setting("physics_dt", &WalkSettings::physics_dt),
+      setting("control_rate", &WalkSettings::control_rate),
+      setting("settle_time", &WalkSettings::settle_time),
+      setting("touchdown_force", &WalkSettings::touchdown_force),
+      setting("touchdown_speed", &WalkSettings::touchdown_speed),
+      setting("distortion_every", &WalkSettings::distortion_every),
+  };
+  return fields;
+}
+
+const std::vector<MetricField>& metricFields() {
+  static const std::vector<MetricField> fields = {
+      LEGIK_METRIC(controller),
+      LEGIK_METRIC(lambda),
+      LEGIK_METRIC(duration),
+      LEGIK_METRIC(distance),
+      LEGIK_METRIC(planned_distance),
+      LEGIK_METRIC(fell),
+      LEGIK_METRIC(cog_rms),
+      LEGIK_METRIC(cog_max),
+      LEGIK_METRIC(min_stability_margin),
+      LEGIK_METRIC(lf_swing_z_rms),
+      LEGIK_METRIC(lf_swing_z_max),
+      LEGIK_METRIC(switch_jumps),
+      LEGIK_METRIC(switch_jump_max),
+      LEGIK_METRIC(median_knee_change),
+      LEGIK_METRIC(switch_jump_ratio),
+      LEGIK_METRIC(mean_E),
+      LEGIK_METRIC(max_E),
+      LEGIK_METRIC(peak_joint_qdot),
+      LEGIK_METRIC(saturated_share),
+      LEGIK_METRIC(max_constraint_residual),
+      LEGIK_METRIC(wall_time),
+      LEGIK_METRIC(real_time_factor),
+      LEGIK_METRIC(physics_floor_time),
+      LEGIK_METRIC(floor_ratio),
+  };
+  return fields;
+}
+
+const std::vector<SampleField>& sampleFields() {
+  static const std::vector<SampleField> fields = {
+      LEGIK_SAMPLE(t),
+      LEGIK_SAMPLE(cog_desired),
+      LEGIK_SAMPLE(cog),
+      LEGIK_SAMPLE(foot_desired),
+      LEGIK_SAMPLE(foot),
+      LEGIK_SAMPLE(stance),
+      LEGIK_SAMPLE(contact_force),
+      LEGIK_SAMPLE(swing_leg),
+      LEGIK_SAMPLE(lift_off),
+      LEGIK_SAMPLE(joint_qdot),
+      LEGIK_SAMPLE(torque),
+      LEGIK_SAMPLE(saturated),
+      LEGIK_SAMPLE(norm_E2),
+      LEGIK_SAMPLE(norm_E3),
+      LEGIK_SAMPLE(sigma_min_A),
+      LEGIK_SAMPLE(sigma_min_B),
+      LEGIK_SAMPLE(lambda),
+      LEGIK_SAMPLE(constraint_residual),
+      LEGIK_SAMPLE(stability_margin),
+      LEGIK_SAMPLE(base_position),
+      LEGIK_SAMPLE(base_rpy),
+  };
+  return fields;
+}
+
+}  // namespace legik::python
