@@ -1,0 +1,95 @@
+"""legik.walk from Python against `legik walk` (the walk is deterministic), its time series,
+and the GIL being released while it runs."""
+import json
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import legik
+from conftest import LITTLEDOG, requires_sim
+
+# summary.json key -> metrics dict key (the WalkMetrics field). Timings differ run to run.
+SUMMARY_KEYS = {
+    "controller": "controller", "lambda": "lambda", "duration_s": "duration", "distance_m": "distance",
+    "planned_distance_m": "planned_distance", "fell": "fell", "cog_xy_rms_m": "cog_rms", "cog_xy_max_m": "cog_max",
+    "min_stability_margin_m": "min_stability_margin", "lf_swing_z_rms_m": "lf_swing_z_rms",
+    "lf_swing_z_max_m": "lf_swing_z_max", "switch_knee_jumps_rad_s": "switch_jumps",
+    "switch_knee_jump_max_rad_s": "switch_jump_max", "median_knee_change_rad_s": "median_knee_change",
+    "switch_jump_ratio": "switch_jump_ratio", "mean_E_fro": "mean_E", "max_E_fro": "max_E",
+    "peak_joint_qdot_rad_s": "peak_joint_qdot", "saturated_tick_share": "saturated_share",
+    "max_constraint_residual": "max_constraint_residual",
+}
+TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
+
+
+@pytest.fixture(scope="module")
+def walked():
+    requires_sim()
+    return legik.walk(legik.RobotDescription.load(LITTLEDOG), controller="method3", cycles=1)
+
+
+def test_same_metrics_as_the_command_line(walked, cli, tmp_path):
+    subprocess.run([cli, "walk", "--cycles", "1", "--no-figures", "--robot", LITTLEDOG, "--out", str(tmp_path)],
+                   check=True, capture_output=True)
+    summary = json.loads((tmp_path / "summary.json").read_text())[0]
+    assert set(summary) == set(SUMMARY_KEYS) | TIMINGS  # a new summary field needs a line above
+    # Same library code, same inputs, deterministic MuJoCo, doubles written to round-trip: equal.
+    for key, field in SUMMARY_KEYS.items():
+        assert walked[field] == summary[key], key
+    assert walked["wall_time"] > 0 and walked["physics_floor_time"] == 0  # physics_floor=False by default
+
+
+def test_log_time_series(walked, robot):
+    log = walked["log"]
+    T = len(log["t"])
+    n = len(walked["joint_names"])
+    assert n == 12 and T > 0
+    # The gait's 6 s (+ settling logged before t = 0 or not) at the 500 Hz control rate.
+    np.testing.assert_allclose(np.diff(log["t"]), 1 / 500, rtol=1e-9)
+    assert log["cog"].shape == (T, 3) and log["cog_desired"].shape == (T, 3)
+    assert log["foot"].shape == (T, 4, 3) and log["stance"].shape == (T, 4) and log["stance"].dtype == bool
+    assert log["joint_qdot"].shape == (T, n) and log["torque"].shape == (T, n)
+    assert log["swing_leg"].dtype.kind == "i"
+    assert walked["duration"] == pytest.approx(log["t"][-1] - log["t"][0], abs=2 / 500)
+    # Two fields recomputed from the series: the planned distance and the peak joint velocity.
+    assert np.abs(log["joint_qdot"]).max() == walked["peak_joint_qdot"]
+    swinging = log["swing_leg"] >= 0
+    assert np.all(log["stance"][swinging, log["swing_leg"][swinging]] == False)  # noqa: E712
+    assert walked["settings"]["stride"] == robot.gait.stride and walked["settings"]["cycles"] == 1
+
+
+def test_settings_override_the_defaults(robot):
+    requires_sim()
+    settings = legik.walk_settings(robot, "adaptive", 2, stride=0.06, **{"lambda": 0.02})
+    assert settings["controller"] == "adaptive_method3"
+    assert settings["stride"] == 0.06 and settings["lambda"] == 0.02 and settings["cycles"] == 2
+    assert legik.walk_settings(robot, lambda_=0.03)["lambda"] == 0.03
+
+
+def test_walk_releases_the_gil(robot):
+    requires_sim()
+    gaps, done = [], threading.Event()
+    timing = {}
+
+    def run():
+        start = time.perf_counter()
+        legik.walk(robot, cycles=2)
+        timing["walk"] = time.perf_counter() - start
+        done.set()
+
+    walker = threading.Thread(target=run)
+    last = time.perf_counter()
+    walker.start()
+    while not done.is_set():  # Python code running in this thread meanwhile
+        now = time.perf_counter()
+        gaps.append(now - last)
+        last = now
+    walker.join()
+    # Holding the GIL, the walk would stall this loop for its whole duration (one gap ~ the walk).
+    # Released, the loop only waits for the GIL hand-overs around the call (5 ms switch interval)
+    # and the scheduler: the longest gap stays far below the walk's time.
+    assert len(gaps) > 1000
+    assert max(gaps) < 0.5 * timing["walk"], (max(gaps), timing["walk"])
