@@ -152,9 +152,10 @@ void bindConfiguration(py::module_& m) {
       .def_property(
           "joints", [](Configuration& q) -> Eigen::VectorXd& { return q.joints; },
           [](Configuration& q, const Eigen::VectorXd& joints) {
-            // Assign in place: a resize would free the memory that earlier views of `joints` read.
+            // Same size only (an empty one may be sized once): a resize would free the memory that
+            // earlier views of `joints` read; an equal-size assignment writes in place.
             if (q.joints.size() != 0) checkSize(joints.size(), q.joints.size(), "joints");
-            if (q.joints.size() == 0) q.joints = joints; else q.joints.noalias() = joints;
+            q.joints = joints;
           },
           py::return_value_policy::reference_internal)
       .def_property(
