@@ -39,38 +39,45 @@ add_library(legik::urdf ALIAS legik_urdf)
 set_target_properties(legik_urdf PROPERTIES EXPORT_NAME urdf OUTPUT_NAME legik_urdf)
 target_link_libraries(legik_urdf PUBLIC legik_core PRIVATE PkgConfig::URDFDOM nlohmann_json::nlohmann_json)
 
-install(TARGETS legik_core legik_urdf EXPORT legikTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+# One export set per component, so find_package(legik COMPONENTS core) needs neither urdfdom
+# nor MuJoCo.
+install(TARGETS legik_core EXPORT legikCoreTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS legik_urdf EXPORT legikUrdfTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/legik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY robots DESTINATION ${CMAKE_INSTALL_DATADIR}/legik)
+# The data the legik command finds relative to itself (apps/data_directory.cpp).
+set(LEGIK_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/legik)
+install(DIRECTORY robots DESTINATION ${LEGIK_INSTALL_DATA_DIR})
+install(PROGRAMS scripts/plot_walk.py DESTINATION ${LEGIK_INSTALL_DATA_DIR}/scripts)
 
 # ---------------------------------------------------------------- legik::sim (MuJoCo) and the CLI
 if(LEGIK_BUILD_SIM)
   find_package(mujoco REQUIRED)
-  # Debian's mujocoConfig names /usr/include/libqhull_r/, which may not exist: keep only real dirs.
-  get_target_property(_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-  set(_mj_keep)
-  foreach(_d IN LISTS _mj_inc)
-    if(EXISTS "${_d}")
-      list(APPEND _mj_keep "${_d}")
-    endif()
-  endforeach()
-  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_keep}")
+  include(cmake/legikMujoco.cmake)
+  legik_prune_mujoco_include_dirs()
   find_package(CLI11 REQUIRED)
 
   file(GLOB LEGIK_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
   add_library(legik_sim ${LEGIK_SIM_SOURCES})
   add_library(legik::sim ALIAS legik_sim)
-  target_link_libraries(legik_sim PUBLIC legik_core legik_urdf mujoco::mujoco nlohmann_json::nlohmann_json)
-  target_compile_definitions(legik_sim PRIVATE LEGIK_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  set_target_properties(legik_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME legik_sim)
+  target_link_libraries(legik_sim PUBLIC legik_core legik_urdf mujoco::mujoco PRIVATE nlohmann_json::nlohmann_json)
 
   file(GLOB LEGIK_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
   add_executable(legik ${LEGIK_APP_SOURCES})
   target_link_libraries(legik PRIVATE legik_sim CLI11::CLI11)
+  # The installed command finds its data at this path relative to its own folder; the build
+  # tree's falls back to the source tree.
+  file(RELATIVE_PATH _legik_data_from_bin /${CMAKE_INSTALL_BINDIR} /${LEGIK_INSTALL_DATA_DIR})
   target_compile_definitions(legik PRIVATE
     LEGIK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    LEGIK_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_walk.py")
+    LEGIK_DATA_DIR_FROM_BIN="${_legik_data_from_bin}")
+  install(TARGETS legik_sim EXPORT legikSimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS legik RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT legikSimTargets NAMESPACE legik:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/legik)
+  install(FILES cmake/legikMujoco.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/legik)
 endif()
 
 # ---------------------------------------------------------------- package config
@@ -80,7 +87,8 @@ configure_package_config_file(cmake/legikConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/legik)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/legikConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
-install(EXPORT legikTargets NAMESPACE legik:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/legik)
+install(EXPORT legikCoreTargets NAMESPACE legik:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/legik)
+install(EXPORT legikUrdfTargets NAMESPACE legik:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/legik)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/legikConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/legikConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/legik)

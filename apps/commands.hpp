@@ -1,14 +1,20 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 
 #include "legik/sim/walk_simulation.hpp"
 
 namespace legik::cli {
 
-// The default robot: LittleDog's description in the source tree (or the installed copy).
+// The folder holding robots/ and scripts/: P/share/legik for an installed P/bin/legik, else
+// the source tree (data_directory.cpp).
+const std::filesystem::path& dataDirectory();
+// The default robot: LittleDog's description in dataDirectory().
 std::string defaultRobotPath();
+// The figure script, scripts/plot_walk.py in dataDirectory().
+std::string plotScriptPath();
 
 void addKinematicsCommand(CLI::App& app);
 void addMjcfCommand(CLI::App& app);

@@ -22,8 +22,8 @@ void addKinematicsCommand(CLI::App& app) {
     q.base_position.z() = sim::standingHeight(model, robot, q.joints);
     forwardKinematics(model, data, q);
     centerOfGravity(model, data);
-    std::printf("%s: %d joints, %d bodies, mass %.4f kg, base height %.4f m at stance\n", robot.name.c_str(),
-                model.jointCount(), model.bodyCount(), model.totalMass(), q.base_position.z());
+    std::printf("%s (%s): %d joints, %d bodies, mass %.4f kg, base height %.4f m at stance\n", robot.name.c_str(),
+                robot.source.c_str(), model.jointCount(), model.bodyCount(), model.totalMass(), q.base_position.z());
     std::printf("%-8s %10s %10s %10s\n", "point", "x [m]", "y [m]", "z [m]");
     const std::vector<int> feet = robot.footFrames(model);
     for (size_t leg = 0; leg < feet.size(); ++leg) {

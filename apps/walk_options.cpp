@@ -75,7 +75,7 @@ sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettin
 }
 
 void plotFigures(const std::string& out) {
-  const std::string script = LEGIK_PLOT_SCRIPT;
+  const std::string script = plotScriptPath();
   if (!std::filesystem::exists(script) || std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0) {
     std::cerr << "legik: figures skipped (needs /usr/bin/python3 with matplotlib and " << script << ")\n";
     return;

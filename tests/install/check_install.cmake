@@ -1,17 +1,75 @@
+# Installs legik into a scratch prefix and uses it as an outside project would (see CMakeLists.txt).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# run(NAME cmd...): cmd must succeed; its output is left in ${NAME}_output.
+function(run name)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  WORKING_DIRECTORY ${WORK_DIR})
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+    message(FATAL_ERROR "${name} failed (${rc}): ${ARGN}\n${out}\n${err}")
   endif()
-  set(last_output "${out}" PARENT_SCOPE)
+  set(${name}_output "${out}" PARENT_SCOPE)
 endfunction()
-run(${CMAKE_COMMAND} --install ${LEGIK_BUILD_DIR} --prefix ${prefix})
-run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run(${WORK_DIR}/build/consumer ${LITTLEDOG_URDF})
-message(STATUS "consumer: ${last_output}")
-if(NOT last_output MATCHES "joints 12")
-  message(FATAL_ERROR "unexpected consumer output: ${last_output}")
+function(expect name regex)
+  if(NOT "${${name}_output}" MATCHES "${regex}")
+    message(FATAL_ERROR "${name}: expected '${regex}' in:\n${${name}_output}")
+  endif()
+  message(STATUS "${name}: ok")
+endfunction()
+# build_consumer(NAME SOURCE [CMAKE_CXX_FLAGS]): configure and build an outside project.
+function(build_consumer name source flags)
+  set(dir ${WORK_DIR}/${name})
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${source} -B ${dir} -G Ninja -DCMAKE_PREFIX_PATH=${prefix}
+                          -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${flags}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    execute_process(COMMAND ${CMAKE_COMMAND} --build ${dir} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  endif()
+  set(${name}_rc ${rc} PARENT_SCOPE)
+  set(${name}_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+file(MAKE_DIRECTORY ${WORK_DIR})
+run(install ${CMAKE_COMMAND} --install ${LEGIK_BUILD_DIR} --prefix ${prefix})
+set(data ${prefix}/share/legik)
+
+# 1. legik::core and legik::urdf alone (COMPONENTS core urdf: no MuJoCo needed).
+build_consumer(consumer ${CONSUMER_SOURCE}/consumer "")
+if(NOT consumer_rc EQUAL 0)
+  message(FATAL_ERROR "consumer build failed:\n${consumer_output}")
 endif()
+run(consumer ${WORK_DIR}/consumer/consumer ${data}/robots/littledog/littledog.urdf)
+expect(consumer "joints 12")
+
+if(NOT WITH_SIM)
+  return()  # built without legik::sim and the command
+endif()
+
+# 2. legik::sim: a generated scene compiles, steps, and agrees with legik's kinematics.
+build_consumer(sim_consumer ${CONSUMER_SOURCE}/sim_consumer "")
+if(NOT sim_consumer_rc EQUAL 0)
+  message(FATAL_ERROR "sim consumer build failed:\n${sim_consumer_output}")
+endif()
+run(sim_consumer ${WORK_DIR}/sim_consumer/sim_consumer ${data}/robots/littledog/littledog.robot.json)
+expect(sim_consumer "feet legik-vs-mujoco")
+
+# 3. The installed command, run from a folder outside both trees, finds its installed data.
+file(MAKE_DIRECTORY ${WORK_DIR}/elsewhere)
+execute_process(COMMAND ${prefix}/bin/legik kinematics WORKING_DIRECTORY ${WORK_DIR}/elsewhere
+                RESULT_VARIABLE rc OUTPUT_VARIABLE kinematics_output ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "legik kinematics failed (${rc}): ${kinematics_output}${err}")
+endif()
+expect(kinematics "littledog \\(${data}/robots/littledog/littledog.robot.json\\).*COG")
+# One cycle (~15 s): the default robot and the output folder relative to the working folder.
+execute_process(COMMAND ${prefix}/bin/legik walk --cycles 1 --no-figures --no-physics-floor
+                WORKING_DIRECTORY ${WORK_DIR}/elsewhere RESULT_VARIABLE rc OUTPUT_VARIABLE walk_output ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK_DIR}/elsewhere/out/summary.json)
+  message(FATAL_ERROR "legik walk failed (${rc}): ${walk_output}${err}")
+endif()
+expect(walk "fell")
+foreach(f bin/legik share/legik/scripts/plot_walk.py lib/cmake/legik/legikSimTargets.cmake)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()

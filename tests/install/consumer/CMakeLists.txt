@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(legik_consumer CXX)
-find_package(legik REQUIRED)
+find_package(legik REQUIRED COMPONENTS core urdf)
 add_executable(consumer main.cpp)
 target_compile_features(consumer PRIVATE cxx_std_20)
 target_link_libraries(consumer PRIVATE legik::core legik::urdf)

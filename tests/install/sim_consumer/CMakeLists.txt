@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(legik_sim_consumer CXX)
+find_package(legik REQUIRED COMPONENTS sim)
+add_executable(sim_consumer main.cpp)
+target_compile_features(sim_consumer PRIVATE cxx_std_20)
+target_link_libraries(sim_consumer PRIVATE legik::sim)
