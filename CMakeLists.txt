@@ -19,6 +19,17 @@ add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# Eigen's alignment is part of legik's ABI (cmake/config.hpp.in says how). It is fixed here, not
+# left to -march: legik::core carries EIGEN_MAX_ALIGN_BYTES and EIGEN_MALLOC_ALREADY_ALIGNED=0 to
+# every consumer as PUBLIC compile definitions, so a library and a program built with different
+# SIMD flags still agree on layouts and on how heap blocks are freed (measured: a -march=native
+# consumer crashed in free() without them), and the generated legik/config.hpp refuses
+# (static_assert) any translation unit that ends up without them. 16 is what a default x86-64
+# build has; AVX code then uses unaligned loads, a negligible cost.
+set(LEGIK_EIGEN_MAX_ALIGN_BYTES 16 CACHE STRING "EIGEN_MAX_ALIGN_BYTES of legik and of every program linking it")
+set(LEGIK_GENERATED_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
+configure_file(cmake/config.hpp.in ${LEGIK_GENERATED_INCLUDE_DIR}/legik/config.hpp @ONLY)
+
 # ---------------------------------------------------------------- legik::core (Eigen only)
 file(GLOB_RECURSE LEGIK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(legik_core ${LEGIK_CORE_SOURCES})
@@ -26,8 +37,10 @@ add_library(legik::core ALIAS legik_core)
 set_target_properties(legik_core PROPERTIES EXPORT_NAME core OUTPUT_NAME legik_core)
 target_include_directories(legik_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${LEGIK_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(legik_core PUBLIC Eigen3::Eigen)
+target_compile_definitions(legik_core PUBLIC EIGEN_MAX_ALIGN_BYTES=${LEGIK_EIGEN_MAX_ALIGN_BYTES} EIGEN_MALLOC_ALREADY_ALIGNED=0)
 
 # ---------------------------------------------------------------- legik::urdf (urdfdom)
 find_package(PkgConfig REQUIRED)
@@ -46,6 +59,7 @@ install(TARGETS legik_core EXPORT legikCoreTargets ARCHIVE DESTINATION ${CMAKE_I
 install(TARGETS legik_urdf EXPORT legikUrdfTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/legik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${LEGIK_GENERATED_INCLUDE_DIR}/legik/config.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/legik)
 # The data the legik command finds relative to itself (apps/data_directory.cpp).
 set(LEGIK_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/legik)
 install(DIRECTORY robots DESTINATION ${LEGIK_INSTALL_DATA_DIR})

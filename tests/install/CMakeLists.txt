@@ -1,6 +1,6 @@
 # Installs legik into a scratch prefix and builds outside projects against it with
-# find_package(legik): the package config, components, headers, libraries and the
-# installed command with its data (check_install.cmake says what each step checks).
+# find_package(legik): the package config, components, headers, libraries, the Eigen ABI guard
+# and the installed command with its data (check_install.cmake says what each step checks).
 add_test(NAME install.find_package_consumer
          COMMAND ${CMAKE_COMMAND}
            -DLEGIK_BUILD_DIR=${PROJECT_BINARY_DIR}

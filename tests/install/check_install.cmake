@@ -41,11 +41,29 @@ endif()
 run(consumer ${WORK_DIR}/consumer/consumer ${data}/robots/littledog/littledog.urdf)
 expect(consumer "joints 12")
 
+# 2. The Eigen ABI: a consumer compiled with -march=native gets the library's Eigen settings
+# from legik::core (EIGEN_MAX_ALIGN_BYTES, EIGEN_MALLOC_ALREADY_ALIGNED=0) and runs; without
+# them, on an AVX CPU, it crashed in free() on the first Eigen vector legik allocated ...
+build_consumer(native ${CONSUMER_SOURCE}/consumer "-march=native")
+if(NOT native_rc EQUAL 0)
+  message(FATAL_ERROR "-march=native consumer build failed:\n${native_output}")
+endif()
+run(native ${WORK_DIR}/native/consumer ${data}/robots/littledog/littledog.urdf)
+expect(native "joints 12")
+# ... and one that drops the definitions (as a build bypassing the CMake targets would) is
+# refused at compile time by legik/config.hpp, with the flags to use (on any CPU: without
+# -DEIGEN_MALLOC_ALREADY_ALIGNED=0 the heap functions differ even at equal alignment).
+build_consumer(bypass ${CONSUMER_SOURCE}/consumer "-march=native -UEIGEN_MAX_ALIGN_BYTES -UEIGEN_MALLOC_ALREADY_ALIGNED")
+if(bypass_rc EQUAL 0)
+  message(FATAL_ERROR "a consumer without legik's Eigen definitions was built: legik/config.hpp should refuse it")
+endif()
+expect(bypass "legik was built with EIGEN_[A-Z_]+=[0-9]+: compile with -DEIGEN_MAX_ALIGN_BYTES=16 -DEIGEN_MALLOC_ALREADY_ALIGNED=0")
+
 if(NOT WITH_SIM)
   return()  # built without legik::sim and the command
 endif()
 
-# 2. legik::sim: a generated scene compiles, steps, and agrees with legik's kinematics.
+# 3. legik::sim: a generated scene compiles, steps, and agrees with legik's kinematics.
 build_consumer(sim_consumer ${CONSUMER_SOURCE}/sim_consumer "")
 if(NOT sim_consumer_rc EQUAL 0)
   message(FATAL_ERROR "sim consumer build failed:\n${sim_consumer_output}")
@@ -53,7 +71,7 @@ endif()
 run(sim_consumer ${WORK_DIR}/sim_consumer/sim_consumer ${data}/robots/littledog/littledog.robot.json)
 expect(sim_consumer "feet legik-vs-mujoco")
 
-# 3. The installed command, run from a folder outside both trees, finds its installed data.
+# 4. The installed command, run from a folder outside both trees, finds its installed data.
 file(MAKE_DIRECTORY ${WORK_DIR}/elsewhere)
 execute_process(COMMAND ${prefix}/bin/legik kinematics WORKING_DIRECTORY ${WORK_DIR}/elsewhere
                 RESULT_VARIABLE rc OUTPUT_VARIABLE kinematics_output ERROR_VARIABLE err)
@@ -68,7 +86,7 @@ if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK_DIR}/elsewhere/out/summary.json)
   message(FATAL_ERROR "legik walk failed (${rc}): ${walk_output}${err}")
 endif()
 expect(walk "fell")
-foreach(f bin/legik share/legik/scripts/plot_walk.py lib/cmake/legik/legikSimTargets.cmake)
+foreach(f bin/legik share/legik/scripts/plot_walk.py include/legik/config.hpp lib/cmake/legik/legikSimTargets.cmake)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()

@@ -23,6 +23,8 @@
 // allocates after construction.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 
 #include "legik/ik/pseudo_inverse.hpp"

@@ -15,6 +15,8 @@
 // Empty levels (no enabled task) are skipped. Allocation: none after construction.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <vector>
 

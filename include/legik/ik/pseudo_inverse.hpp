@@ -29,6 +29,8 @@
 // MatrixXd blocks); any other expression would make Eigen copy it into a heap temporary.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>

@@ -7,6 +7,8 @@
 //   J_B = [J_stance; J_cogxy],          ẋ_B = [0; ẋ_cogxy].
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 
 namespace legik::reference {

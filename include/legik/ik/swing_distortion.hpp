@@ -10,6 +10,8 @@
 // A diagnostic, but allocation-free after construction all the same.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 
 #include "legik/ik/pseudo_inverse.hpp"

@@ -8,6 +8,8 @@
 // removeTask, setEnabled, setRows and gatherLevel allocate nothing — contacts change every step.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <string>
 #include <string_view>

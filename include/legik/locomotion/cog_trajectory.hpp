@@ -9,6 +9,8 @@
 // four-leg shifts, which is what makes the crawl static.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <span>
 #include <vector>

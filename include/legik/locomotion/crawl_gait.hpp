@@ -10,6 +10,8 @@
 // Every query, and update()/replan() unless they throw, is allocation-free.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <vector>
 

@@ -3,6 +3,8 @@
 // order is front-left 0, front-right 1, hind-left 2, hind-right 3.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <array>
 

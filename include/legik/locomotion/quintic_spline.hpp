@@ -3,6 +3,8 @@
 // acceleration at both ends, so chaining a spline after a hold (or another spline) is C².
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 
 namespace legik {

@@ -3,6 +3,8 @@
 // least a margin away from every edge.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <array>
 

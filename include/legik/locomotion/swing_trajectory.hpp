@@ -3,6 +3,8 @@
 // velocity, zero-acceleration at lift-off and touch-down, so the contact switches are smooth.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 
 #include "legik/locomotion/quintic_spline.hpp"

@@ -1,6 +1,8 @@
 // A floating-base configuration and its integration by a generalized velocity.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

@@ -3,6 +3,8 @@
 // any number of threads may share one Model.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <vector>
 

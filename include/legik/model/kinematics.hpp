@@ -4,6 +4,8 @@
 // Each stage states what it needs computed first. No function here allocates.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 
 #include "legik/model/configuration.hpp"

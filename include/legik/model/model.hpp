@@ -9,6 +9,8 @@
 //    base origin's linear and angular velocity, both in world coordinates.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>

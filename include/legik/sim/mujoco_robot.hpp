@@ -5,6 +5,8 @@
 //   legik:             v = [q̇_r ; ṗ_b (world) ; ω_b (world)], joints first.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>

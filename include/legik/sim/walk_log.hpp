@@ -1,6 +1,8 @@
 // What a walk records on every controller tick, and the metrics computed from it.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <array>
 #include <cmath>

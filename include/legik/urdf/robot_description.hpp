@@ -4,6 +4,8 @@
 // Torque limits are the URDF joints' effort limits unless the file overrides them.
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <map>
 #include <string>
