@@ -46,11 +46,12 @@ target_compile_definitions(legik_core PUBLIC EIGEN_MAX_ALIGN_BYTES=${LEGIK_EIGEN
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the URDF preprocessing (what urdfdom itself parses with)
 file(GLOB LEGIK_URDF_SOURCES CONFIGURE_DEPENDS src/urdf/*.cpp)
 add_library(legik_urdf ${LEGIK_URDF_SOURCES})
 add_library(legik::urdf ALIAS legik_urdf)
 set_target_properties(legik_urdf PROPERTIES EXPORT_NAME urdf OUTPUT_NAME legik_urdf)
-target_link_libraries(legik_urdf PUBLIC legik_core PRIVATE PkgConfig::URDFDOM nlohmann_json::nlohmann_json)
+target_link_libraries(legik_urdf PUBLIC legik_core PRIVATE PkgConfig::URDFDOM tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
 
 # One export set per component, so find_package(legik COMPONENTS core) needs neither urdfdom
 # nor MuJoCo.

@@ -16,6 +16,9 @@ std::string defaultRobotPath();
 // The figure script, scripts/plot_walk.py in dataDirectory().
 std::string plotScriptPath();
 
+// RobotDescription::load(path), and what the URDF loader overlooked printed on stderr.
+RobotDescription loadRobot(const std::string& path);
+
 void addKinematicsCommand(CLI::App& app);
 void addMjcfCommand(CLI::App& app);
 void addWalkCommand(CLI::App& app);

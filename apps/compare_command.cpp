@@ -16,7 +16,7 @@ void addCompareCommand(CLI::App& app) {
   auto o = std::make_shared<WalkOptions>();
   addWalkOptions(*cmd, *o, false);
   cmd->callback([o] {
-    const RobotDescription robot = RobotDescription::load(o->robot);
+    const RobotDescription robot = loadRobot(o->robot);
     std::filesystem::create_directories(o->out);
     std::vector<sim::WalkMetrics> runs;
     for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method2, BalanceMethod::Method3,

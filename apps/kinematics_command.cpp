@@ -14,7 +14,7 @@ void addKinematicsCommand(CLI::App& app) {
   auto robot_path = std::make_shared<std::string>(defaultRobotPath());
   cmd->add_option("--robot", *robot_path, "Robot description (JSON)")->check(CLI::ExistingFile);
   cmd->callback([robot_path] {
-    const RobotDescription robot = RobotDescription::load(*robot_path);
+    const RobotDescription robot = loadRobot(*robot_path);
     const Model model = robot.buildModel();
     Data data(model);
     Configuration q = Configuration::neutral(model);

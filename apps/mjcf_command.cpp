@@ -19,7 +19,7 @@ void addMjcfCommand(CLI::App& app) {
   cmd->add_option("--robot", o->robot, "Robot description (JSON)")->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "Output file ('-': standard output)");
   cmd->callback([o] {
-    const RobotDescription robot = RobotDescription::load(o->robot);
+    const RobotDescription robot = loadRobot(o->robot);
     const std::string xml = sim::generateMjcf(robot.buildModel(), robot);
     if (o->output == "-") {
       std::cout << xml;

@@ -17,7 +17,7 @@ void addWalkCommand(CLI::App& app) {
   addWalkOptions(*cmd, *o, true);
   cmd->add_option("--video", *video, "Also render the walk to this MP4 file (and a still PNG beside it)");
   cmd->callback([o, video] {
-    const RobotDescription robot = RobotDescription::load(o->robot);
+    const RobotDescription robot = loadRobot(o->robot);
     const BalanceMethod method = parseMethod(o->controller);
     const sim::WalkSettings settings = makeSettings(robot, *o, method);
     std::filesystem::create_directories(o->out);

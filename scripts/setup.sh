@@ -9,7 +9,7 @@ build=${1:-"$here/build"}
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev                       # core: linear algebra
-  liburdfdom-dev                      # model loading
+  liburdfdom-dev libtinyxml2-dev      # model loading (tinyxml2: accepting other tools' URDFs)
   libmujoco-dev libqhull-dev libgl-dev libegl-dev libosmesa6-dev libglfw3-dev  # simulation, rendering
   libgtest-dev libbenchmark-dev liborocos-kdl-dev                            # tests, benchmarks, peer
   libcli11-dev nlohmann-json3-dev     # command line, robot description / summaries

@@ -1,5 +1,6 @@
 #include "legik/urdf/robot_description.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -63,12 +64,18 @@ RobotDescription RobotDescription::load(const std::string& path) {
   for (const json& l : legs) {
     LegDescription leg;
     leg.name = r.string(l, "name");
-    leg.foot_link = r.string(l, "foot_link");
-    const json& off = r.field(l, "foot_offset");
-    if (!off.is_array() || off.size() != 3) r.fail("leg '" + leg.name + "': 'foot_offset' must be [x, y, z]");
-    for (int k = 0; k < 3; ++k) {
-      if (!off[k].is_number() || !std::isfinite(off[k].get<double>())) r.fail("leg '" + leg.name + "': 'foot_offset' must be finite numbers");
-      leg.foot_offset[k] = off[k].get<double>();
+    if (l.contains("foot")) {
+      if (l.contains("foot_link") || l.contains("foot_offset"))
+        r.fail("leg '" + leg.name + "': give either 'foot' (a URDF <frame>) or 'foot_link' and 'foot_offset', not both");
+      leg.foot_frame = r.string(l, "foot");
+    } else {
+      leg.foot_link = r.string(l, "foot_link");
+      const json& off = r.field(l, "foot_offset");
+      if (!off.is_array() || off.size() != 3) r.fail("leg '" + leg.name + "': 'foot_offset' must be [x, y, z]");
+      for (int k = 0; k < 3; ++k) {
+        if (!off[k].is_number() || !std::isfinite(off[k].get<double>())) r.fail("leg '" + leg.name + "': 'foot_offset' must be finite numbers");
+        leg.foot_offset[k] = off[k].get<double>();
+      }
     }
     if (l.contains("knee")) leg.knee_joint = r.string(l, "knee");
     for (const LegDescription& other : d.legs)
@@ -91,6 +98,7 @@ RobotDescription RobotDescription::load(const std::string& path) {
   }
   if (j.contains("torque_limits")) {
     const json& t = j.at("torque_limits");
+    if (!t.is_object()) r.fail("'torque_limits' must map joint names to N·m");
     for (auto it = t.begin(); it != t.end(); ++it) d.torque_limits[it.key()] = r.number(t, it.key().c_str(), true);
   }
   d.friction = r.numberOr(j, "friction", 1.0, true);
@@ -117,14 +125,26 @@ RobotDescription RobotDescription::load(const std::string& path) {
 }
 
 Model RobotDescription::buildModel() const {
-  ModelBuilder builder = urdf::builderFromFile(urdf_path);
+  urdf::UrdfFile file = urdf::readUrdfFile(urdf_path);
+  ModelBuilder& builder = file.builder;
   for (const LegDescription& leg : legs) {
+    if (!leg.foot_frame.empty()) {
+      // The feet are "<leg>_foot" everywhere (MJCF sites, metrics): a copy of the URDF frame.
+      if (leg.foot_frame == leg.name + "_foot") continue;
+      auto it = std::find_if(file.frames.begin(), file.frames.end(), [&](const FrameSpec& f) { return f.name == leg.foot_frame; });
+      if (it == file.frames.end())
+        throw ModelError(source + ": leg '" + leg.name + "': foot '" + leg.foot_frame + "' is not a <frame> of " + urdf_path);
+      builder.addFrame({leg.name + "_foot", it->link, it->translation, it->rotation});
+      continue;
+    }
     // A URDF that already has a "<leg>_foot" link at the foot needs no extra frame.
     if (leg.foot_link == leg.name + "_foot" && leg.foot_offset.isZero()) continue;
     builder.addFrame({leg.name + "_foot", leg.foot_link, leg.foot_offset});
   }
   return builder.build();
 }
+
+std::vector<std::string> RobotDescription::urdfWarnings() const { return urdf::readUrdfFile(urdf_path).warnings; }
 
 std::vector<int> RobotDescription::footFrames(const Model& model) const {
   std::vector<int> frames;
@@ -158,7 +178,8 @@ Eigen::VectorXd RobotDescription::torqueLimits(const Model& model) const {
   }
   for (int j = 0; j < model.jointCount(); ++j)
     if (!std::isfinite(limits[j]) || limits[j] <= 0)
-      throw ModelError(source + ": joint '" + model.jointName(j) + "' has no torque limit (URDF effort or torque_limits)");
+      throw ModelError(source + ": joint '" + model.jointName(j) + "' has no torque limit: " + urdf_path +
+                       " gives it no effort, so add it to \"torque_limits\" here");
   return limits;
 }
 

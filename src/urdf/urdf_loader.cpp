@@ -11,6 +11,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "legik/error.hpp"
+#include "urdf_preprocess.hpp"
 
 namespace legik::urdf {
 
@@ -49,7 +50,9 @@ std::map<std::string, int> jointDocumentOrder(const std::string& xml) {
 
 }  // namespace
 
-ModelBuilder builderFromString(const std::string& xml, const std::string& source) {
+UrdfFile readUrdfString(const std::string& text, const std::string& source) {
+  detail::PreprocessedUrdf pre = detail::preprocessUrdf(text, source);
+  const std::string& xml = pre.xml;
   auto fail = [&](const std::string& what) -> void { throw ModelError(source + ": " + what); };
 
   ::urdf::ModelInterfaceSharedPtr robot;
@@ -125,16 +128,22 @@ ModelBuilder builderFromString(const std::string& xml, const std::string& source
     }
     builder.addJoint(spec);
   }
-  return builder;
+  for (const FrameSpec& f : pre.frames) builder.addFrame(f);
+  return {std::move(builder), std::move(pre.frames), std::move(pre.warnings)};
 }
 
-ModelBuilder builderFromFile(const std::string& path) {
+UrdfFile readUrdfFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ModelError(path + ": cannot open the file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return builderFromString(ss.str(), path);
+  return readUrdfString(ss.str(), path);
 }
+
+ModelBuilder builderFromString(const std::string& xml, const std::string& source) {
+  return readUrdfString(xml, source).builder;
+}
+ModelBuilder builderFromFile(const std::string& path) { return readUrdfFile(path).builder; }
 
 Model loadModel(const std::string& path, const std::vector<FrameSpec>& frames) {
   ModelBuilder builder = builderFromFile(path);

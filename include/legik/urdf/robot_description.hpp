@@ -1,7 +1,8 @@
 // The robot-specific facts a walk needs, kept beside the model in a small JSON file
 // (e.g. robots/littledog/littledog.robot.json) rather than in code: which links carry the feet
 // and where, the leg order, the nominal stance, servo gains, armature and gait defaults.
-// Torque limits are the URDF joints' effort limits unless the file overrides them.
+// Torque limits are the URDF joints' effort limits unless the file overrides them
+// ("torque_limits": {"joint": N·m, ...}); a walk needs one for every joint.
 #pragma once
 
 #include "legik/config.hpp"
@@ -17,8 +18,11 @@ namespace legik {
 
 struct LegDescription {
   std::string name;       // e.g. "fl"
+  // The foot: either a link and an offset ("foot_link", "foot_offset"), or ("foot") the name of
+  // one of the URDF's <frame> elements (Drake style).
   std::string foot_link;  // the link carrying the foot
   Eigen::Vector3d foot_offset = Eigen::Vector3d::Zero();  // foot centre in that link's frame
+  std::string foot_frame;  // a URDF <frame>; when set, foot_link and foot_offset are unused
   std::string knee_joint;  // for the knee-velocity figures; may be empty
 };
 
@@ -54,11 +58,14 @@ struct RobotDescription {
   // The URDF model with one frame per foot, named "<leg>_foot" (a URDF link of that name at
   // offset zero serves as it is; any other clash is a ModelError).
   Model buildModel() const;
+  // What the URDF loader overlooked in the URDF (urdf::UrdfFile::warnings), for showing.
+  std::vector<std::string> urdfWarnings() const;
   // Frame index of each leg's foot, in leg order (the model must come from buildModel()).
   std::vector<int> footFrames(const Model& model) const;
   // The stance joint angles in the model's joint order; throws on an unknown joint name.
   Eigen::VectorXd stanceJoints(const Model& model) const;
-  // Torque limit of each joint in the model's joint order (finite, > 0).
+  // Torque limit of each joint in the model's joint order (finite, > 0); a joint with neither a
+  // URDF effort nor a "torque_limits" entry is a ModelError naming it.
   Eigen::VectorXd torqueLimits(const Model& model) const;
 };
 
