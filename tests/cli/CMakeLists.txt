@@ -21,3 +21,13 @@ set_tests_properties(cli.kinematics_demo PROPERTIES PASS_REGULAR_EXPRESSION "COG
 add_test(NAME cli.video
          COMMAND sh -c "rm -f '${_out}/v.mp4' '${_out}/v.png' && '$<TARGET_FILE:legik>' walk --cycles 1 --no-figures --no-physics-floor --out '${_out}' --video '${_out}/v.mp4' && test -s '${_out}/v.mp4' && test -s '${_out}/v.png'")
 set_tests_properties(cli.video PROPERTIES TIMEOUT 600)
+
+# A Drake-flavoured URDF (capsules, limits without effort, <frame> feet, drake: elements): the
+# command warns once per kind of leniency on stderr, and the robot walks a cycle without falling.
+set(_drakedog ${PROJECT_SOURCE_DIR}/robots/testbots/drakedog.robot.json)
+add_test(NAME cli.drakedog_warnings COMMAND $<TARGET_FILE:legik> kinematics --robot ${_drakedog})
+set_tests_properties(cli.drakedog_warnings PROPERTIES
+  PASS_REGULAR_EXPRESSION "legik: warning: [^\n]*drakedog.urdf: <limit> without effort or velocity, taken as unlimited, in joints: 'fl_hip_roll'")
+add_test(NAME cli.drakedog_walks
+         COMMAND $<TARGET_FILE:legik> walk --robot ${_drakedog} --cycles 1 --no-figures --no-physics-floor --out ${_out}/drakedog)
+set_tests_properties(cli.drakedog_walks PROPERTIES TIMEOUT 600)

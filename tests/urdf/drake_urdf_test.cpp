@@ -258,5 +258,25 @@ TEST(DrakeUrdf, TorqueLimitsFromTheDescriptionFillWhatTheUrdfLacks) {
   EXPECT_DOUBLE_EQ(tau[model.jointIndex("rh_hip")], 3.0);  // the URDF's effort
 }
 
+// The walking test robot: LittleDog's numbers in Drake's dialect, so its feet at the stance
+// must be where LittleDog's description puts them (an independent description of the same legs).
+TEST(DrakeUrdf, DrakeDogFeetAreLittleDogsFeet) {
+  const std::string robots = std::string(LEGIK_SOURCE_DIR) + "/robots/";
+  const RobotDescription drake = RobotDescription::load(robots + "testbots/drakedog.robot.json");
+  const RobotDescription little = RobotDescription::load(robots + "littledog/littledog.robot.json");
+  EXPECT_EQ(drake.urdfWarnings().size(), 5u);
+  const Model md = drake.buildModel(), ml = little.buildModel();
+  Data dd(md), dl(ml);
+  Configuration qd = Configuration::neutral(md), ql = Configuration::neutral(ml);
+  qd.joints = drake.stanceJoints(md);
+  ql.joints = little.stanceJoints(ml);
+  forwardKinematics(md, dd, qd);
+  forwardKinematics(ml, dl, ql);
+  const std::vector<int> fd = drake.footFrames(md), fl = little.footFrames(ml);
+  for (int leg = 0; leg < 4; ++leg) EXPECT_LT((dd.frame_position[fd[leg]] - dl.frame_position[fl[leg]]).norm(), 1e-15) << leg;
+  EXPECT_EQ(drake.torqueLimits(md), little.torqueLimits(ml));
+  EXPECT_DOUBLE_EQ(md.totalMass(), ml.totalMass());
+}
+
 }  // namespace
 }  // namespace legik
