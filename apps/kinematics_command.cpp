@@ -14,7 +14,7 @@ void addKinematicsCommand(CLI::App& app) {
   auto robot_path = std::make_shared<std::string>(defaultRobotPath());
   cmd->add_option("--robot", *robot_path, "Robot description (JSON)")->check(CLI::ExistingFile);
   cmd->callback([robot_path] {
-    const RobotDescription robot = RobotDescription::load(*robot_path);
+    const RobotDescription robot = loadRobot(*robot_path);
     const Model model = robot.buildModel();
     Data data(model);
     Configuration q = Configuration::neutral(model);
@@ -22,8 +22,8 @@ void addKinematicsCommand(CLI::App& app) {
     q.base_position.z() = sim::standingHeight(model, robot, q.joints);
     forwardKinematics(model, data, q);
     centerOfGravity(model, data);
-    std::printf("%s: %d joints, %d bodies, mass %.4f kg, base height %.4f m at stance\n", robot.name.c_str(),
-                model.jointCount(), model.bodyCount(), model.totalMass(), q.base_position.z());
+    std::printf("%s (%s): %d joints, %d bodies, mass %.4f kg, base height %.4f m at stance\n", robot.name.c_str(),
+                robot.source.c_str(), model.jointCount(), model.bodyCount(), model.totalMass(), q.base_position.z());
     std::printf("%-8s %10s %10s %10s\n", "point", "x [m]", "y [m]", "z [m]");
     const std::vector<int> feet = robot.footFrames(model);
     for (size_t leg = 0; leg < feet.size(); ++leg) {

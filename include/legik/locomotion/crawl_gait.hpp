@@ -18,6 +18,8 @@
 // what they had to give up is counted in degradation().
 #pragma once
 
+#include "legik/config.hpp"
+
 #include <Eigen/Core>
 #include <vector>
 
