@@ -64,7 +64,7 @@ install(FILES ${LEGIK_GENERATED_INCLUDE_DIR}/legik/config.hpp DESTINATION ${CMAK
 # The data the legik command finds relative to itself (apps/data_directory.cpp).
 set(LEGIK_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/legik)
 install(DIRECTORY robots DESTINATION ${LEGIK_INSTALL_DATA_DIR})
-install(PROGRAMS scripts/plot_walk.py DESTINATION ${LEGIK_INSTALL_DATA_DIR}/scripts)
+install(PROGRAMS scripts/plot_walk.py scripts/plot_robustness.py DESTINATION ${LEGIK_INSTALL_DATA_DIR}/scripts)
 
 # ---------------------------------------------------------------- legik::sim (MuJoCo) and the CLI
 if(LEGIK_BUILD_SIM)
@@ -81,7 +81,7 @@ if(LEGIK_BUILD_SIM)
 
   file(GLOB LEGIK_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
   add_executable(legik ${LEGIK_APP_SOURCES})
-  target_link_libraries(legik PRIVATE legik_sim CLI11::CLI11)
+  target_link_libraries(legik PRIVATE legik_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
   # The installed command finds its data at this path relative to its own folder; the build
   # tree's falls back to the source tree.
   file(RELATIVE_PATH _legik_data_from_bin /${CMAKE_INSTALL_BINDIR} /${LEGIK_INSTALL_DATA_DIR})

@@ -14,7 +14,7 @@ const std::filesystem::path& dataDirectory();
 // The default robot: LittleDog's description in dataDirectory().
 std::string defaultRobotPath();
 // The figure script, scripts/plot_walk.py in dataDirectory().
-std::string plotScriptPath();
+std::string plotScriptPath(const std::string& name = "plot_walk.py");
 
 // RobotDescription::load(path), and what the URDF loader overlooked printed on stderr.
 RobotDescription loadRobot(const std::string& path);
@@ -23,6 +23,7 @@ void addKinematicsCommand(CLI::App& app);
 void addMjcfCommand(CLI::App& app);
 void addWalkCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addRobustnessCommand(CLI::App& app);
 
 // Renders a walk with `settings` offscreen into an MP4 (and a still PNG beside it).
 void renderVideo(const RobotDescription& robot, const sim::WalkSettings& settings, const std::string& path);

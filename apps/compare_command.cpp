@@ -27,6 +27,14 @@ void addCompareCommand(CLI::App& app) {
                   << settings.gait.period << " s, stride " << settings.gait.stride << " m, lambda " << o->lambda << "\n";
       runs.push_back(runAndSave(robot, settings, *o, toString(method)));
     }
+    // Method 2's second reading of (19): J_swing# over the joints (SwingInverse::JointColumns).
+    {
+      WalkOptions other = *o;
+      other.method2_swing = "joint_columns";
+      sim::WalkMetrics m = runAndSave(robot, makeSettings(robot, other, BalanceMethod::Method2), other, "method2_joint_columns");
+      m.controller = "method2_joint_columns";
+      runs.push_back(m);
+    }
     // Method 3 at a smaller and a larger λ: the paper's "smaller λ shrinks ‖E_3‖" (Fig. 6).
     for (double lambda : {0.01, 0.1}) {
       WalkOptions other = *o;
@@ -40,7 +48,7 @@ void addCompareCommand(CLI::App& app) {
     sim::writeSummaryJson(o->out + "/summary.json", runs);
     sim::printTable(std::cout, runs);
     if (o->figures) plotFigures(o->out);
-    std::cout << "wrote " << o->out << "/{method1,method2,method3,adaptive_method3,method3_lambda0.01,method3_lambda0.1}.csv, "
+    std::cout << "wrote " << o->out << "/{method1,method2,method3,adaptive_method3,method2_joint_columns,method3_lambda0.01,method3_lambda0.1}.csv, "
               << o->out << "/summary.json\n";
     for (const sim::WalkMetrics& m : runs)
       if (m.fell) throw InvalidArgument(m.controller + ": the robot fell");

@@ -23,6 +23,6 @@ const std::filesystem::path& dataDirectory() {
 
 std::string defaultRobotPath() { return (dataDirectory() / "robots/littledog/littledog.robot.json").string(); }
 
-std::string plotScriptPath() { return (dataDirectory() / "scripts/plot_walk.py").string(); }
+std::string plotScriptPath(const std::string& name) { return (dataDirectory() / "scripts" / name).string(); }
 
 }  // namespace legik::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   legik::cli::addMjcfCommand(app);
   legik::cli::addWalkCommand(app);
   legik::cli::addCompareCommand(app);
+  legik::cli::addRobustnessCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

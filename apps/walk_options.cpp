@@ -107,8 +107,8 @@ sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettin
   return m;
 }
 
-void plotFigures(const std::string& out) {
-  const std::string script = plotScriptPath();
+void plotFigures(const std::string& out, const std::string& name) {
+  const std::string script = plotScriptPath(name);
   if (!std::filesystem::exists(script) || std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0) {
     std::cerr << "legik: figures skipped (needs /usr/bin/python3 with matplotlib and " << script << ")\n";
     return;

@@ -38,7 +38,7 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
 // Runs a walk, measures the physics floor, writes <out>/<name>.csv; returns the metrics.
 sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettings& settings, const WalkOptions& o,
                             const std::string& name);
-// Runs scripts/plot_walk.py on the output folder (if python3 with matplotlib is there).
-void plotFigures(const std::string& out);
+// Runs scripts/<script> on the output folder (if python3 with matplotlib is there).
+void plotFigures(const std::string& out, const std::string& script = "plot_walk.py");
 
 }  // namespace legik::cli

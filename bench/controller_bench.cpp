@@ -113,8 +113,10 @@ struct ReferenceTick {
   std::array<Matrix3X, 4> foot_jacobian;
   Matrix3X cog_jacobian;
 
-  ReferenceTick(const Model& m, const std::array<int, 4>& f, double lambda_)
-      : model(m), feet(f), lambda(lambda_), cog_jacobian(3, m.velocityCount()) {
+  bool closed_form = true;  // the fair reference; false: the five-SVD literal one
+
+  ReferenceTick(const Model& m, const std::array<int, 4>& f, double lambda_, bool closed_form_ = true)
+      : model(m), feet(f), lambda(lambda_), cog_jacobian(3, m.velocityCount()), closed_form(closed_form_) {
     for (Matrix3X& J : foot_jacobian) J.resize(3, m.velocityCount());
   }
 
@@ -149,29 +151,35 @@ struct ReferenceTick {
     Eigen::VectorXd x_P(4);
     x_P.head(3) = gains.orientation * rotationLog(refs.base_orientation * data.body_rotation[0].transpose());
     x_P(3) = gains.cog_height * (refs.cog_height - data.cog.z());
+    if (closed_form) return reference::method3ClosedForm(J_stance, J_swing, J_cogxy, J_P, x_swing, x_cogxy, x_P, lambda);
     return reference::method3(J_stance, J_swing, J_cogxy, J_P, x_swing, x_cogxy, x_P, lambda);
   }
 };
 
 // legs: 4 or 3 (leg 0 swinging); `smooth`: the trajectory instead of the random poses;
-// `diagnostics`: σ_min of J_A and J_B reported on every tick.
-void tick(benchmark::State& state, BalanceMethod method, int legs, bool smooth, bool diagnostics) {
+// `diagnostics`: σ_min of J_A and J_B reported on every tick; `posture`: the posture level's
+// form (Literal is the work the references do).
+void tick(benchmark::State& state, BalanceMethod method, int legs, bool smooth, bool diagnostics,
+          PostureTracking posture) {
   const LittleDog& dog = littleDog();
   const Dataset& set = smooth ? dog.trajectory : dog.random;
   const size_t count = set.configurations.size();
   BalanceConfig config;
   config.method = method;
   config.sigma_min_diagnostics = diagnostics;
+  config.posture_tracking = posture;
   QuadrupedController controller(dog.model, dog.feet, config);
   const std::vector<QuadrupedReferences>& refs = set.references[legs == 4 ? 0 : 1];
-  if (method == BalanceMethod::Method3) {  // the reference computes the same q̇
-    ReferenceTick reference(dog.model, dog.feet, config.lambda);
-    for (size_t k = 0; k < count; ++k) {
-      const Eigen::VectorXd expected = reference(set.configurations[k], refs[k]);
-      const Eigen::VectorXd& qdot = controller.update(set.configurations[k], refs[k]).qdot;
-      if ((qdot - expected).norm() > 1e-8 * (1.0 + expected.norm())) {
-        state.SkipWithError("controller and reference method 3 disagree");
-        return;
+  if (method == BalanceMethod::Method3 && posture == PostureTracking::Literal) {  // both references: the same q̇
+    for (bool closed_form : {true, false}) {
+      ReferenceTick reference(dog.model, dog.feet, config.lambda, closed_form);
+      for (size_t k = 0; k < count; ++k) {
+        const Eigen::VectorXd expected = reference(set.configurations[k], refs[k]);
+        const Eigen::VectorXd& qdot = controller.update(set.configurations[k], refs[k]).qdot;
+        if ((qdot - expected).norm() > 1e-8 * (1.0 + expected.norm())) {
+          state.SkipWithError("controller and a reference method 3 disagree");
+          return;
+        }
       }
     }
   }
@@ -184,9 +192,9 @@ void tick(benchmark::State& state, BalanceMethod method, int legs, bool smooth, 
   }
 }
 
-void referenceTick(benchmark::State& state, int legs) {
+void referenceTick(benchmark::State& state, int legs, bool closed_form) {
   const LittleDog& dog = littleDog();
-  ReferenceTick reference(dog.model, dog.feet, BalanceConfig{}.lambda);
+  ReferenceTick reference(dog.model, dog.feet, BalanceConfig{}.lambda, closed_form);
   const std::vector<QuadrupedReferences>& refs = dog.random.references[legs == 4 ? 0 : 1];
   size_t i = 0;
   for (auto _ : state) {
@@ -210,11 +218,18 @@ int main(int argc, char** argv) {
     suffix += "legs";
     for (const auto& [name, method] : methods) {
       const std::string base = "BM_Tick/" + std::string(name) + suffix;
-      benchmark::RegisterBenchmark(base.c_str(), tick, method, legs, false, true);
-      benchmark::RegisterBenchmark((base + "/smooth").c_str(), tick, method, legs, true, true);
-      benchmark::RegisterBenchmark((base + "/smooth/no_sigma").c_str(), tick, method, legs, true, false);
+      const PostureTracking compensated = PostureTracking::Compensated;
+      benchmark::RegisterBenchmark(base.c_str(), tick, method, legs, false, true, compensated);
+      benchmark::RegisterBenchmark((base + "/smooth").c_str(), tick, method, legs, true, true, compensated);
+      benchmark::RegisterBenchmark((base + "/smooth/no_sigma").c_str(), tick, method, legs, true, false, compensated);
     }
-    benchmark::RegisterBenchmark(("BM_ReferenceMethod3" + suffix).c_str(), referenceTick, legs);
+    // Like for like with the references: method 3 with the literal posture level, random poses.
+    const std::string literal = "BM_Tick/method3" + suffix + "/literal_posture";
+    benchmark::RegisterBenchmark(literal.c_str(), tick, BalanceMethod::Method3, legs, false, true, PostureTracking::Literal);
+    benchmark::RegisterBenchmark((literal + "/no_sigma").c_str(), tick, BalanceMethod::Method3, legs, false, false,
+                                 PostureTracking::Literal);
+    benchmark::RegisterBenchmark(("BM_ReferenceMethod3/closed_form" + suffix).c_str(), referenceTick, legs, true);
+    benchmark::RegisterBenchmark(("BM_ReferenceMethod3/five_svd" + suffix).c_str(), referenceTick, legs, false);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -304,21 +304,44 @@ void bindTasks(py::module_& m) {
 }
 
 void bindBalance(py::module_& m) {
+  py::enum_<PostureTracking>(m, "PostureTracking", "How the posture level enters (17)/(19)/(23) (balance_controller.hpp)")
+      .value("literal", PostureTracking::Literal)
+      .value("compensated", PostureTracking::Compensated);
+  py::enum_<SwingInverse>(m, "SwingInverse", "Method 2's reading of J_swing# (balance_controller.hpp)")
+      .value("floating_base", SwingInverse::FloatingBase)
+      .value("joint_columns", SwingInverse::JointColumns);
   py::class_<BalanceConfig>(m, "BalanceConfig")
       .def(py::init([](BalanceMethod method, double lambda, double epsilon, double lambda_max, double rank_tolerance,
-                       bool sigma_min_diagnostics) {
-             return BalanceConfig{method, lambda, epsilon, lambda_max, rank_tolerance, sigma_min_diagnostics};
+                       bool sigma_min_diagnostics, PostureTracking posture_tracking, double posture_damping,
+                       SwingInverse method2_swing) {
+             BalanceConfig c;
+             c.method = method;
+             c.lambda = lambda;
+             c.epsilon = epsilon;
+             c.lambda_max = lambda_max;
+             c.rank_tolerance = rank_tolerance;
+             c.sigma_min_diagnostics = sigma_min_diagnostics;
+             c.posture_tracking = posture_tracking;
+             c.posture_damping = posture_damping;
+             c.method2_swing = method2_swing;
+             return c;
            }),
            py::arg("method") = BalanceMethod::Method3, py::arg("lambda_") = BalanceConfig{}.lambda,
            py::arg("epsilon") = BalanceConfig{}.epsilon, py::arg("lambda_max") = BalanceConfig{}.lambda_max,
            py::arg("rank_tolerance") = BalanceConfig{}.rank_tolerance,
-           py::arg("sigma_min_diagnostics") = BalanceConfig{}.sigma_min_diagnostics)
+           py::arg("sigma_min_diagnostics") = BalanceConfig{}.sigma_min_diagnostics,
+           py::arg("posture_tracking") = BalanceConfig{}.posture_tracking,
+           py::arg("posture_damping") = BalanceConfig{}.posture_damping,
+           py::arg("method2_swing") = BalanceConfig{}.method2_swing)
       .def_readwrite("method", &BalanceConfig::method)
       .def_readwrite("lambda_", &BalanceConfig::lambda)
       .def_readwrite("epsilon", &BalanceConfig::epsilon)
       .def_readwrite("lambda_max", &BalanceConfig::lambda_max)
       .def_readwrite("rank_tolerance", &BalanceConfig::rank_tolerance)
-      .def_readwrite("sigma_min_diagnostics", &BalanceConfig::sigma_min_diagnostics);
+      .def_readwrite("sigma_min_diagnostics", &BalanceConfig::sigma_min_diagnostics)
+      .def_readwrite("posture_tracking", &BalanceConfig::posture_tracking)
+      .def_readwrite("posture_damping", &BalanceConfig::posture_damping)
+      .def_readwrite("method2_swing", &BalanceConfig::method2_swing);
 
   py::class_<BalanceCapacity>(m, "BalanceCapacity")
       .def(py::init([](int nv, int stance, int swing, int cogxy, int posture) {

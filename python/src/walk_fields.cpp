@@ -133,6 +133,7 @@ const std::vector<SettingField>& settingFields() {
       setting("touchdown_force", &WalkSettings::touchdown_force),
       setting("touchdown_speed", &WalkSettings::touchdown_speed),
       setting("distortion_every", &WalkSettings::distortion_every),
+      setting("floor_friction", &WalkSettings::floor_friction),
   };
   return fields;
 }
@@ -159,6 +160,14 @@ const std::vector<MetricField>& metricFields() {
       LEGIK_METRIC(peak_joint_qdot),
       LEGIK_METRIC(saturated_share),
       LEGIK_METRIC(max_constraint_residual),
+      LEGIK_METRIC(stance_slip_max),
+      LEGIK_METRIC(stance_contact_lost),
+      LEGIK_METRIC(final_stance_error),
+      LEGIK_METRIC(final_height_error),
+      LEGIK_METRIC(gait_reduced_margins),
+      LEGIK_METRIC(gait_rejected_measurements),
+      LEGIK_METRIC(gait_smallest_margin),
+      LEGIK_METRIC(end),
       LEGIK_METRIC(wall_time),
       LEGIK_METRIC(real_time_factor),
       LEGIK_METRIC(physics_floor_time),

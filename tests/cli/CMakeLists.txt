@@ -31,3 +31,13 @@ set_tests_properties(cli.drakedog_warnings PROPERTIES
 add_test(NAME cli.drakedog_walks
          COMMAND $<TARGET_FILE:legik> walk --robot ${_drakedog} --cycles 1 --no-figures --no-physics-floor --out ${_out}/drakedog)
 set_tests_properties(cli.drakedog_walks PROPERTIES TIMEOUT 600)
+
+# Disturbances and the robustness study.
+legik_cli_error(bad_push "--push takes T,FX,FY,DURATION" walk --push 1,2 --out ${_out})
+legik_cli_error(nan_push "a push needs a finite start" walk --push 1,nan,0,0.1 --out ${_out})
+legik_cli_error(bad_friction "--friction must be in (0, 10]" walk --friction 0 --out ${_out})
+legik_cli_error(bad_reading "unknown --method2-swing 'bogus'" walk --method2-swing bogus --out ${_out})
+add_test(NAME cli.walk_pushed COMMAND $<TARGET_FILE:legik> walk --cycles 1 --push 2,6,-4,0.1 --no-figures --no-physics-floor --out ${_out}/pushed)
+add_test(NAME cli.robustness_tiny
+         COMMAND sh -c "rm -f '${_out}/rob/robustness.json' && '$<TARGET_FILE:legik>' robustness --controllers method1 --directions 90 --iterations 1 --no-figures --out '${_out}/rob' && grep -q largest_survived_N '${_out}/rob/robustness.json'")
+set_tests_properties(cli.robustness_tiny PROPERTIES LABELS long TIMEOUT 300)

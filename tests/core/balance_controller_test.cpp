@@ -117,6 +117,12 @@ TEST(BalanceController, Method3AgreesWithTheLiteralReferenceImplementation) {
                                s.cogxy_velocity, s.posture_velocity, lambda);
         EXPECT_LT((r.qdot - expected).norm(), 1e-9 * std::max(1.0, expected.norm()))
             << "lambda " << lambda << " conflict " << conflict << " three legs " << three_legs;
+        if (conflict < 0.0) {  // full row rank: the closed-form (benchmark) reference agrees too
+          const VectorXd closed =
+              reference::method3ClosedForm(s.stance, s.swing, s.cogxy, s.posture, s.swing_velocity,
+                                           s.cogxy_velocity, s.posture_velocity, lambda);
+          EXPECT_LT((closed - expected).norm(), 1e-9 * std::max(1.0, expected.norm())) << "lambda " << lambda;
+        }
       }
     }
   }

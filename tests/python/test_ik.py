@@ -108,13 +108,15 @@ def test_balance_controllers_against_the_equations():
         + N_B @ N_A_damped @ pinv(posture) @ x_post,  # (23)
     }
     for method, qdot in expected.items():
-        controller = legik.BalanceController(legik.BalanceCapacity(), legik.BalanceConfig(method=method, lambda_=lam))
+        controller = legik.BalanceController(legik.BalanceCapacity(), legik.BalanceConfig(method=method, lambda_=lam,
+                                                                                       posture_tracking=legik.PostureTracking.literal))
         result = controller.solve(stance, cogxy, posture, x_cog, x_post, swing=swing, swing_velocity=x_swing)
         np.testing.assert_allclose(result.qdot, qdot, atol=TOLERANCE, err_msg=str(method))
         np.testing.assert_array_equal(result.joint_qdot, result.qdot[:12])
         assert result.constraint_residual < 1e-12
     # Four-leg stance: no swing block.
-    controller = legik.BalanceController(legik.BalanceCapacity(), legik.BalanceConfig(method=legik.BalanceMethod.method1))
+    controller = legik.BalanceController(legik.BalanceCapacity(), legik.BalanceConfig(method=legik.BalanceMethod.method1,
+                                                                                  posture_tracking=legik.PostureTracking.literal))
     result = controller.solve(np.vstack([stance, swing]), cogxy, posture, x_cog, x_post)
     J_A4 = np.vstack([stance, swing, cogxy])
     x_A4 = np.concatenate([np.zeros(12), x_cog])

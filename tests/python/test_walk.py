@@ -20,7 +20,11 @@ SUMMARY_KEYS = {
     "switch_knee_jump_max_rad_s": "switch_jump_max", "median_knee_change_rad_s": "median_knee_change",
     "switch_jump_ratio": "switch_jump_ratio", "mean_E_fro": "mean_E", "max_E_fro": "max_E",
     "peak_joint_qdot_rad_s": "peak_joint_qdot", "saturated_tick_share": "saturated_share",
-    "max_constraint_residual": "max_constraint_residual",
+    "max_constraint_residual": "max_constraint_residual", "stance_slip_max": "stance_slip_max",
+    "stance_contact_lost": "stance_contact_lost", "final_stance_error": "final_stance_error",
+    "final_height_error": "final_height_error", "gait_reduced_margins": "gait_reduced_margins",
+    "gait_rejected_measurements": "gait_rejected_measurements", "gait_smallest_margin_m": "gait_smallest_margin",
+    "end": "end",
 }
 TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
 

@@ -59,12 +59,46 @@ TEST(WalkClaims, Method1TracksTheSwingFootBestAndMethod2Worst) {
   EXPECT_LT(m3, m2);
 }
 
-TEST(WalkClaims, Method2JumpsAtTheFourToThreeSwitchMoreThanMethod3) {
+TEST(WalkClaims, Method2JumpsAtTheFourToThreeSwitchMoreThanMethod3InAbsoluteTerms) {
+  // Figs. 4 and 5 compare knee velocities on the same axes: the jump in rad/s is the claim.
   const WalkMetrics& m2 = walk(BalanceMethod::Method2).metrics;
   const WalkMetrics& m3 = walk(BalanceMethod::Method3).metrics;
   ASSERT_FALSE(m2.switch_jumps.empty());
-  // Relative to each run's own tick-to-tick knee-velocity changes away from switches.
-  EXPECT_GT(m2.switch_jump_ratio, m3.switch_jump_ratio);
+  EXPECT_GT(m2.switch_jump_max, m3.switch_jump_max);
+}
+
+// Method 2 read as the paper's Fig. 3 shows it: J_swing# over the joints (SwingInverse).
+const WalkMetrics& method2JointColumns() {
+  static const WalkMetrics m = [] {
+    const RobotDescription robot = RobotDescription::load(kLittleDog);
+    WalkSettings settings = WalkSettings::forRobot(robot);
+    settings.gait.cycles = 1;
+    settings.controller.method = BalanceMethod::Method2;
+    settings.controller.method2_swing = SwingInverse::JointColumns;
+    WalkSimulation sim(robot, settings);
+    return sim.run();
+  }();
+  return m;
+}
+
+TEST(WalkClaims, Method2ReadingsTheLiteralBarelyLiftsTheFootTheJointColumnsOneLiftsIt) {
+  // The literal reading sends ~2 % of the swing command to the foot (E_2 ≈ 0.97 I, ‖E_2‖_F ≈
+  // √3 · 0.97 ≈ 1.7): its LF z error is most of the 25 mm lift, and it walks less than half
+  // the plan. The joint-columns reading moves the leg itself: ‖E_2‖_F far below 1 (most of
+  // the command reaches the foot), the foot follows its lift (z error well under half of it),
+  // and it walks the plan — and still jumps at the switches more than method 1, since J_B
+  // changes size there while J_A (method 1) does not.
+  const double lift = GaitParameters{}.lift_height;
+  const WalkMetrics& literal = walk(BalanceMethod::Method2).metrics;
+  EXPECT_GT(literal.mean_E, 1.5);
+  EXPECT_GT(literal.lf_swing_z_max, 0.5 * lift);
+  EXPECT_LT(literal.distance, 0.5 * literal.planned_distance);
+  const WalkMetrics& joints = method2JointColumns();
+  EXPECT_FALSE(joints.fell);
+  EXPECT_LT(joints.mean_E, 0.5);
+  EXPECT_LT(joints.lf_swing_z_max, 0.5 * lift);
+  EXPECT_GT(joints.distance, 0.9 * joints.planned_distance);
+  EXPECT_GT(joints.switch_jump_max, 5.0 * walk(BalanceMethod::Method1).metrics.switch_jump_max);
 }
 
 TEST(WalkClaims, SwingDistortionOfMethod3IsBelowMethod2AndShrinksWithLambda) {

@@ -1,6 +1,12 @@
-// A deliberately literal reference implementation of method 3, equation (23), to benchmark and
-// test the fast BalanceController against: dynamic matrices, every pseudo-inverse and projector
-// formed explicitly from a JacobiSVD, allocations everywhere. Not for the control loop.
+// Reference implementations of method 3, equation (23), to benchmark and test the fast
+// BalanceController against (with PostureTracking::Literal, the equation as written). Dynamic
+// matrices, allocations everywhere; not for the control loop.
+//  - method3ClosedForm: what a careful engineer writes from the paper, the fair speed reference:
+//    one Cholesky (LLT) per distinct matrix (J_B J_Bᵀ, J_A J_Aᵀ + λ² I, J_P J_Pᵀ), the closed
+//    forms Jᵀ(JJᵀ)⁻¹ and Jᵀ(JJᵀ + λ²I)⁻¹ applied to vectors, (23) evaluated right to left.
+//    Needs full row rank where λ = 0.
+//  - method3: every pseudo-inverse and projector formed explicitly from a JacobiSVD (five
+//    SVDs): rank-robust, the oracle of the tests.
 //
 //   q̇ = J_B# ẋ_B + N_B J_A^{#λ} ẋ_A + N_B N_A^λ J_P# ẋ_P,
 //   J_A = [J_stance; J_swing; J_cogxy], ẋ_A = [0; ẋ_swing; ẋ_cogxy],
@@ -27,5 +33,11 @@ Eigen::VectorXd method3(const Eigen::MatrixXd& J_stance, const Eigen::MatrixXd& 
                         const Eigen::MatrixXd& J_cogxy, const Eigen::MatrixXd& J_P,
                         const Eigen::VectorXd& xdot_swing, const Eigen::VectorXd& xdot_cogxy,
                         const Eigen::VectorXd& xdot_P, double lambda, double tolerance = 1e-6);
+
+// Equation (23) by the closed forms above (one LLT per distinct matrix; J_B, J_P full row rank).
+Eigen::VectorXd method3ClosedForm(const Eigen::MatrixXd& J_stance, const Eigen::MatrixXd& J_swing,
+                                  const Eigen::MatrixXd& J_cogxy, const Eigen::MatrixXd& J_P,
+                                  const Eigen::VectorXd& xdot_swing, const Eigen::VectorXd& xdot_cogxy,
+                                  const Eigen::VectorXd& xdot_P, double lambda);
 
 }  // namespace legik::reference

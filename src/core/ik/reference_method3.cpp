@@ -1,5 +1,6 @@
 #include "legik/ik/reference_method3.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
 namespace legik::reference {
@@ -59,6 +60,30 @@ Eigen::VectorXd method3(const Eigen::MatrixXd& J_stance, const Eigen::MatrixXd& 
   return pseudoInverse(J_B, tolerance) * x_B +
          N_B * dampedPseudoInverse(J_A, lambda, tolerance) * x_A +
          N_B * N_A_lambda * pseudoInverse(J_P, tolerance) * xdot_P;
+}
+
+Eigen::VectorXd method3ClosedForm(const Eigen::MatrixXd& J_stance, const Eigen::MatrixXd& J_swing,
+                                  const Eigen::MatrixXd& J_cogxy, const Eigen::MatrixXd& J_P,
+                                  const Eigen::VectorXd& xdot_swing, const Eigen::VectorXd& xdot_cogxy,
+                                  const Eigen::VectorXd& xdot_P, double lambda) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(J_stance.rows());
+  const Eigen::MatrixXd J_A = stackRows(stackRows(J_stance, J_swing), J_cogxy);
+  const Eigen::VectorXd x_A = stackRows(stackRows(zero, xdot_swing), xdot_cogxy);
+  const Eigen::MatrixXd J_B = stackRows(J_stance, J_cogxy);
+  const Eigen::VectorXd x_B = stackRows(zero, xdot_cogxy);
+  // One factorization per distinct matrix.
+  const Eigen::LLT<Eigen::MatrixXd> llt_B(J_B * J_B.transpose());
+  Eigen::MatrixXd G_A = J_A * J_A.transpose();
+  G_A.diagonal().array() += lambda * lambda;
+  const Eigen::LLT<Eigen::MatrixXd> llt_A(G_A);
+  const Eigen::LLT<Eigen::MatrixXd> llt_P(J_P * J_P.transpose());
+  // J# x = Jᵀ (J Jᵀ [+ λ² I])⁻¹ x;  N y = y − J# (J y).
+  auto pinv_B = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return J_B.transpose() * llt_B.solve(x); };
+  auto pinv_A = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return J_A.transpose() * llt_A.solve(x); };
+  auto null_B = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd { return y - pinv_B(J_B * y); };
+  auto null_A = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd { return y - pinv_A(J_A * y); };
+  const Eigen::VectorXd posture = J_P.transpose() * llt_P.solve(xdot_P);  // J_P# ẋ_P
+  return pinv_B(x_B) + null_B(pinv_A(x_A)) + null_B(null_A(posture));
 }
 
 }  // namespace legik::reference
