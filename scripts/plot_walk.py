@@ -10,6 +10,7 @@ is printed per PNG written, figures whose inputs are missing are skipped
 with a message.
 """
 import csv
+import json
 import os
 import sys
 
@@ -280,7 +281,17 @@ def fig3(runs, outdir):
 # --------------------------------------------------------------------------
 # Figures 4/5/45: knee velocities around a 4->3 contact switch
 # --------------------------------------------------------------------------
-KNEES = ["qdot_%s_knee" % l for l in LEGS]
+KNEES = ["qdot_%s_knee" % l for l in LEGS]  # LittleDog's; main() takes the run's own names
+
+
+def knee_columns(outdir):
+    """The knee columns of this run, from summary.json's knee_joints (leg order)."""
+    try:
+        with open(os.path.join(outdir, "summary.json")) as f:
+            knees = json.load(f)[0].get("knee_joints") or []
+    except (OSError, ValueError, IndexError):
+        knees = []
+    return ["qdot_%s" % k for k in knees if k] if len(knees) == 4 and all(knees) else KNEES
 
 
 def switch_time(run, which=2):
@@ -576,6 +587,8 @@ def main(argv):
     if not os.path.isdir(outdir):
         sys.stderr.write("error: %s is not a directory\n" % outdir)
         return 2
+    global KNEES
+    KNEES = knee_columns(outdir)
     runs = load_runs(outdir)
     lam = lambda_runs(outdir)
     if not runs and not lam:

@@ -168,6 +168,8 @@ const std::vector<MetricField>& metricFields() {
       LEGIK_METRIC(gait_rejected_measurements),
       LEGIK_METRIC(gait_smallest_margin),
       LEGIK_METRIC(end),
+      LEGIK_METRIC(leg_names),
+      LEGIK_METRIC(knee_joints),
       LEGIK_METRIC(wall_time),
       LEGIK_METRIC(real_time_factor),
       LEGIK_METRIC(physics_floor_time),

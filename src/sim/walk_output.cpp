@@ -90,6 +90,8 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"gait_rejected_measurements", m.gait_rejected_measurements},
                  {"gait_smallest_margin_m", m.gait_smallest_margin},
                  {"end", m.end},
+                 {"legs", m.leg_names},
+                 {"knee_joints", m.knee_joints},
                  {"wall_time_s", m.wall_time},
                  {"real_time_factor", m.real_time_factor},
                  {"physics_floor_s", m.physics_floor_time},

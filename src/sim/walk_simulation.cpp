@@ -289,6 +289,10 @@ WalkMetrics WalkSimulation::run() {
   metrics.gait_reduced_margins = degraded.reduced_margins;
   metrics.gait_rejected_measurements = degraded.rejected_measurements;
   metrics.gait_smallest_margin = degraded.smallest_margin;
+  for (const LegDescription& leg : robot_.legs) {
+    metrics.leg_names.push_back(leg.name);
+    metrics.knee_joints.push_back(leg.knee_joint);
+  }
   metrics.controller = toString(settings_.controller.method);
   metrics.lambda = method == 1 ? 0.0 : settings_.controller.lambda;
   metrics.fell = fallen() || metrics.fell;

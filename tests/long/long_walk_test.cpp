@@ -58,7 +58,9 @@ TEST(PushedWalk, AShoveEndsTheWalkByFinishingOrFallingNeverByAnException) {
       EXPECT_NO_THROW(m = walkFor(BalanceMethod::Method3, 3, {{mid_swing, force * Eigen::Vector3d(std::cos(a), std::sin(a), 0), 0.1}}))
           << force << " N at " << direction << " deg";
       EXPECT_TRUE(m.end == "finished" || m.fell) << m.end;
-      if (force == 80.0) EXPECT_TRUE(m.fell) << "80 N for 0.1 s (2.9 m/s on 2.7 kg) is survived?";
+      if (force == 80.0) {
+        EXPECT_TRUE(m.fell) << "80 N for 0.1 s (2.9 m/s on 2.7 kg) is survived?";
+      }
     }
   }
 }

@@ -24,7 +24,7 @@ SUMMARY_KEYS = {
     "stance_contact_lost": "stance_contact_lost", "final_stance_error": "final_stance_error",
     "final_height_error": "final_height_error", "gait_reduced_margins": "gait_reduced_margins",
     "gait_rejected_measurements": "gait_rejected_measurements", "gait_smallest_margin_m": "gait_smallest_margin",
-    "end": "end",
+    "end": "end", "legs": "leg_names", "knee_joints": "knee_joints",
 }
 TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
 

@@ -63,6 +63,8 @@ struct WalkMetrics {
   int gait_rejected_measurements = 0;
   double gait_smallest_margin = 0.0;                // m, smallest COG margin planned
   std::string end = "finished";                     // "finished" or "fell at t = … s"
+  // The run's own names (leg order), so that figures never assume LittleDog's.
+  std::vector<std::string> leg_names, knee_joints;
   double wall_time = 0.0, real_time_factor = 0.0;
   double physics_floor_time = 0.0, floor_ratio = 0.0;  // MuJoCo alone replaying the torques
 };
