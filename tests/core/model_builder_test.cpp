@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "legik/error.hpp"
+#include "legik/model/kinematics.hpp"
 
 namespace legik {
 namespace {
@@ -149,6 +151,82 @@ TEST(ModelBuilder, RejectsBadInput) {
     expectError(b, "NaN or Inf");
   }
   { ModelBuilder b = twoLinks(); b.addFrame({"toe", "nowhere"}); expectError(b, "link 'nowhere' not found"); }
+}
+
+// Finite but absurd numbers would load and overflow the kinematics; they are refused with the
+// bound of legik/model/physical_bounds.hpp in the message.
+TEST(ModelBuilder, RejectsMagnitudesNoRobotHas) {
+  auto withJoint = [](const std::function<void(JointSpec&)>& edit) {
+    ModelBuilder b("absurd");
+    JointSpec j = joint("fl_knee", "a", "b");
+    edit(j);
+    b.addLink(link("a")).addLink(link("b")).addJoint(j);
+    return b;
+  };
+  auto withLink = [](const std::function<void(LinkSpec&)>& edit) {
+    ModelBuilder b("absurd");
+    LinkSpec l = link("b");
+    edit(l);
+    b.addLink(link("a")).addLink(l).addJoint(joint("j", "a", "b"));
+    return b;
+  };
+  expectError(withJoint([](JointSpec& j) { j.origin_translation.x() = 1e308; }),
+              "joint 'fl_knee': origin offset 1e+308 m is beyond the 1e+03 m any robot has");
+  // Three components near the largest double: a naive norm would overflow to inf.
+  expectError(withJoint([](JointSpec& j) { j.origin_translation.setConstant(1e308); }), "origin offset 1.73205e+308 m");
+  expectError(withJoint([](JointSpec& j) { j.type = JointSpecType::Prismatic; j.upper_limit = 1e308; }),
+              "position limit 1e+308 m is beyond");
+  expectError(withJoint([](JointSpec& j) { j.lower_limit = -1e10; }), "position limit -1e+10 rad is beyond");
+  expectError(withJoint([](JointSpec& j) { j.velocity_limit = 1e30; }), "velocity limit 1e+30 rad/s is beyond");
+  expectError(withJoint([](JointSpec& j) { j.effort_limit = 1e30; }), "effort limit 1e+30 N·m is beyond");
+  expectError(withJoint([](JointSpec& j) { j.effort_limit = -1; }), "effort limit -1 must be > 0");
+  expectError(withLink([](LinkSpec& l) { l.mass = 1e21; }), "link 'b': mass 1e+21 kg is beyond the 1e+06 kg");
+  expectError(withLink([](LinkSpec& l) { l.com.z() = -1e300; }), "link 'b': COM offset 1e+300 m is beyond");
+  // 1 kg within 1 km of its COM has principal inertias of at most 1e6 kg·m².
+  expectError(withLink([](LinkSpec& l) { l.inertia = Eigen::Vector3d(1e300, 1e300, 1e300).asDiagonal(); }),
+              "link 'b': inertia entry 1e+300 kg·m² is beyond the 1e+06 kg·m² of a link of mass 1 kg");
+  {
+    ModelBuilder b = twoLinks();
+    b.addFrame({"toe", "b", Eigen::Vector3d(0, 0, -1e308)});
+    expectError(b, "frame 'toe': offset 1e+308 m is beyond");
+  }
+  {
+    ModelBuilder b("heavy");  // each link within bounds, the robot not
+    b.addLink(link("a", 6e5)).addLink(link("b", 6e5)).addJoint(joint("j", "a", "b"));
+    expectError(b, "total mass 1.2e+06 kg is beyond the 1e+06 kg");
+  }
+}
+
+TEST(ModelBuilder, AcceptsTheBoundsThemselvesWithFiniteKinematics) {
+  // A chain of 50 links, 2e4 kg each (1e6 kg in all), 1 km apart, with the largest inertia
+  // their mass allows: about the worst model that loads. At the neutral configuration the
+  // links lie on the x axis at 0, 1, ..., 49 km, so the COG is their literal average, 24.5 km.
+  ModelBuilder b("largest");
+  const int links = 50;
+  for (int i = 0; i < links; ++i) {
+    LinkSpec l = link("l" + std::to_string(i), 2e4);
+    l.inertia = Eigen::Vector3d(0.5, 0.7, 1.0).asDiagonal() * 2e4 * 1e6;  // ≤ m · (1 km)², triangle-valid
+    b.addLink(l);
+  }
+  for (int i = 0; i + 1 < links; ++i) {
+    JointSpec j = joint("j" + std::to_string(i), "l" + std::to_string(i), "l" + std::to_string(i + 1));
+    j.origin_translation = Eigen::Vector3d(1e3, 0, 0);
+    j.lower_limit = -1e3;
+    j.upper_limit = 1e3;
+    j.axis = Eigen::Vector3d(0, 1e200, 0);  // a direction: its size is irrelevant and must not overflow
+    b.addJoint(j);
+  }
+  const Model m = b.build();
+  EXPECT_EQ(m.totalMass(), 1e6);
+  EXPECT_EQ(m.body(1).axis, Eigen::Vector3d::UnitY());
+  Data data(m);
+  forwardKinematics(m, data, Configuration::neutral(m));
+  centerOfGravity(m, data);
+  // 50 sums of multiples of 1e3 and 2e4 (exact in double), one division: 1e-12 relative.
+  EXPECT_NEAR(data.cog.x(), 24.5e3, 24.5e3 * 1e-12);
+  Matrix3X J(3, m.velocityCount());
+  cogJacobian(m, data, J);
+  EXPECT_TRUE(J.allFinite());
 }
 
 TEST(ModelBuilder, UnknownNamesAskedOfTheModelThrow) {

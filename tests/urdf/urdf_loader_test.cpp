@@ -122,6 +122,24 @@ TEST(UrdfLoader, BadInputGivesAClearError) {
                   "not a valid URDF");
 }
 
+// A mutated URDF of finite but absurd numbers is refused by the builder, with the file named.
+TEST(UrdfLoader, AbsurdMagnitudesGiveAClearError) {
+  auto heavyLink = [](const std::string& mass, const std::string& i) {
+    return "<link name=\"b\"><inertial><mass value=\"" + mass + "\"/><inertia ixx=\"" + i + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + i +
+           "\" iyz=\"0\" izz=\"" + i + "\"/></inertial></link>";
+  };
+  expectLoadError("far_joint", robot(link("a") + link("b") + joint("fl_knee", "a", "b", "revolute", "<origin xyz=\"0 0 1e308\"/>")),
+                  "joint 'fl_knee': origin offset 1e+308 m is beyond the 1e+03 m any robot has");
+  expectLoadError("heavy_link", robot(link("a") + heavyLink("1e21", "1") + joint("j", "a", "b")), "link 'b': mass 1e+21 kg is beyond");
+  expectLoadError("huge_inertia", robot(link("a") + heavyLink("1", "1e300") + joint("j", "a", "b")), "link 'b': inertia entry 1e+300");
+  expectLoadError("far_com",
+                  robot(link("a") + "<link name=\"b\"><inertial><origin xyz=\"1e308 0 0\"/><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>" + joint("j", "a", "b")),
+                  "link 'b': COM offset 1e+308 m is beyond");
+  expectLoadError("fast_joint",
+                  robot(link("a") + link("b") + "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1e300\"/></joint>"),
+                  "velocity limit 1e+300 rad/s is beyond");
+}
+
 TEST(UrdfLoader, UnknownFrameNamesAreReported) {
   EXPECT_THROW(urdf::loadModel(kLittleDog, {{"toe", "no_such_link"}}), ModelError);
   const Model m = urdf::loadModel(kLittleDog, {{"toe", "fl_lower", Eigen::Vector3d(0, 0, -0.1)}});

@@ -2,9 +2,13 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "legik/error.hpp"
+#include "legik/model/configuration.hpp"
+#include "legik/model/kinematics.hpp"
+#include "legik/model/physical_bounds.hpp"
 
 namespace legik {
 
@@ -15,6 +19,25 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 template <typename Derived>
 bool allFinite(const Eigen::MatrixBase<Derived>& m) {
   return m.allFinite();
+}
+
+std::string number(double x) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", x);
+  return s;
+}
+
+// "<what> 1e+308 m is beyond the 1e+03 m any robot has" (legik/model/physical_bounds.hpp).
+std::string beyond(const std::string& what, double value, double bound, const char* unit) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0e", bound);
+  return what + " " + number(value) + " " + unit + " is beyond the " + b + " " + unit + " any robot has";
+}
+
+// A length that does not overflow for components near 1e308 (Eigen's norm() squares them).
+template <typename Derived>
+double length(const Eigen::MatrixBase<Derived>& v) {
+  return v.stableNorm();
 }
 
 // A rigid placement (R, t): x_parent = R x_child + t.
@@ -48,6 +71,25 @@ struct InertiaSum {
   }
 };
 
+// The composed result, checked once: placements, COG and the COG Jacobian at the neutral
+// configuration must be finite. The per-number bounds above make this hold; this catches a
+// composition they miss (it costs one kinematics pass at load time).
+template <typename Fail>
+void requireFiniteNeutralKinematics(const Model& model, const Fail& fail) {
+  Data data(model);
+  forwardKinematics(model, data, Configuration::neutral(model));
+  centerOfGravity(model, data);
+  Matrix3X J(3, model.velocityCount());
+  cogJacobian(model, data, J);
+  for (int b = 0; b < model.bodyCount(); ++b)
+    if (!data.body_position[b].allFinite() || !data.body_rotation[b].allFinite() || !data.body_com[b].allFinite())
+      fail("body " + quoted(model.body(b).name) + ": its placement at the neutral configuration is not finite");
+  for (int f = 0; f < model.frameCount(); ++f)
+    if (!data.frame_position[f].allFinite() || !data.frame_rotation[f].allFinite())
+      fail("frame " + quoted(model.frame(f).name) + ": its placement at the neutral configuration is not finite");
+  if (!data.cog.allFinite() || !J.allFinite()) fail("the COG or its Jacobian at the neutral configuration is not finite");
+}
+
 }  // namespace
 
 ModelBuilder& ModelBuilder::addLink(LinkSpec link) {
@@ -77,6 +119,17 @@ Model ModelBuilder::build() const {
     if (!std::isfinite(l.mass) || !allFinite(l.com) || !allFinite(l.inertia))
       fail(name + ": inertial values must be finite (NaN or Inf found)");
     if (l.mass < 0.0) fail(name + ": negative mass " + std::to_string(l.mass));
+    if (l.mass > bounds::max_mass) fail(name + ": " + beyond("mass", l.mass, bounds::max_mass, "kg"));
+    if (length(l.com) > bounds::max_length)
+      fail(name + ": " + beyond("COM offset", length(l.com), bounds::max_length, "m"));
+    // Every entry of a positive semi-definite matrix is at most its largest eigenvalue, which
+    // for a mass m within max_length of its COM is at most m · max_length² (physical_bounds.hpp).
+    // Checked before the symmetry test below, whose tolerance overflows on entries near 1e300.
+    const double inertia_bound = l.mass > 0.0 ? l.mass * bounds::max_length * bounds::max_length : bounds::max_inertia;
+    if (l.inertia.cwiseAbs().maxCoeff() > inertia_bound)
+      fail(name + ": inertia entry " + number(l.inertia.cwiseAbs().maxCoeff()) + " kg·m² is beyond the " +
+           number(inertia_bound) + " kg·m² of a link of mass " + number(l.mass) + " kg within " +
+           number(bounds::max_length) + " m of its COM");
     if ((l.inertia - l.inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + l.inertia.norm()))
       fail(name + ": inertia matrix is not symmetric");
     if (l.mass > 0.0) {
@@ -110,14 +163,32 @@ Model ModelBuilder::build() const {
         std::isnan(J.lower_limit) || std::isnan(J.upper_limit) || std::isnan(J.velocity_limit) ||
         std::isnan(J.effort_limit))
       fail(name + ": origin, axis and limits must be numbers (NaN or Inf found)");
+    if (length(J.origin_translation) > bounds::max_length)
+      fail(name + ": " + beyond("origin offset", length(J.origin_translation), bounds::max_length, "m"));
     if ((J.origin_rotation * J.origin_rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9 ||
         J.origin_rotation.determinant() < 0)
       fail(name + ": origin rotation is not a rotation matrix");
     if (J.type != JointSpecType::Fixed) {
-      if (J.axis.norm() < 1e-12) fail(name + ": axis is zero");
-      if (J.type != JointSpecType::Continuous && J.lower_limit > J.upper_limit)
-        fail(name + ": lower limit " + std::to_string(J.lower_limit) + " > upper limit " +
-             std::to_string(J.upper_limit));
+      if (length(J.axis) < 1e-12) fail(name + ": axis is zero");
+      if (J.type != JointSpecType::Continuous) {
+        if (J.lower_limit > J.upper_limit)
+          fail(name + ": lower limit " + std::to_string(J.lower_limit) + " > upper limit " +
+               std::to_string(J.upper_limit));
+        // ±inf means "no limit"; a finite limit is a position the joint can be driven to.
+        const bool prismatic = J.type == JointSpecType::Prismatic;
+        const double bound = prismatic ? bounds::max_length : bounds::max_angle;
+        for (double limit : {J.lower_limit, J.upper_limit})
+          if (std::isfinite(limit) && std::abs(limit) > bound)
+            fail(name + ": " + beyond("position limit", limit, bound, prismatic ? "m" : "rad"));
+      }
+      if (!(J.velocity_limit > 0.0)) fail(name + ": velocity limit " + number(J.velocity_limit) + " must be > 0");
+      if (!(J.effort_limit > 0.0)) fail(name + ": effort limit " + number(J.effort_limit) + " must be > 0");
+      if (std::isfinite(J.velocity_limit) && J.velocity_limit > bounds::max_joint_speed)
+        fail(name + ": " + beyond("velocity limit", J.velocity_limit, bounds::max_joint_speed,
+                                  J.type == JointSpecType::Prismatic ? "m/s" : "rad/s"));
+      if (std::isfinite(J.effort_limit) && J.effort_limit > bounds::max_effort)
+        fail(name + ": " + beyond("effort limit", J.effort_limit, bounds::max_effort,
+                                  J.type == JointSpecType::Prismatic ? "N" : "N·m"));
     }
   }
 
@@ -172,7 +243,7 @@ Model ModelBuilder::build() const {
         b.joint_type = J.type == JointSpecType::Prismatic ? JointType::Prismatic : JointType::Revolute;
         b.origin_rotation = joint_in_body.R;
         b.origin_translation = joint_in_body.t;
-        b.axis = J.axis.normalized();
+        b.axis = J.axis.stableNormalized();
         if (J.type != JointSpecType::Continuous) {
           b.lower_limit = J.lower_limit;
           b.upper_limit = J.upper_limit;
@@ -214,6 +285,10 @@ Model ModelBuilder::build() const {
   for (const FrameSpec& F : frames_) {
     if (F.name.empty()) fail("a frame has an empty name");
     if (!allFinite(F.translation) || !allFinite(F.rotation)) fail("frame " + quoted(F.name) + ": offset must be finite");
+    if (length(F.translation) > bounds::max_length)
+      fail("frame " + quoted(F.name) + ": " + beyond("offset", length(F.translation), bounds::max_length, "m"));
+    if ((F.rotation * F.rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9 || F.rotation.determinant() < 0)
+      fail("frame " + quoted(F.name) + ": rotation is not a rotation matrix");
     auto it = place.find(F.link);
     if (it == place.end()) fail("frame " + quoted(F.name) + ": link " + quoted(F.link) + " not found");
     if (model.hasFrame(F.name)) fail("frame " + quoted(F.name) + ": the name is already taken");
@@ -253,6 +328,8 @@ Model ModelBuilder::build() const {
 
   model.total_mass_ = model.subtree_mass_[0];
   if (!(model.total_mass_ > 0.0)) fail("total mass is " + std::to_string(model.total_mass_) + ", it must be positive");
+  if (model.total_mass_ > bounds::max_mass) fail(beyond("total mass", model.total_mass_, bounds::max_mass, "kg"));
+  requireFiniteNeutralKinematics(model, fail);
   return model;
 }
 
