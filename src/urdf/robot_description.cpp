@@ -1,11 +1,15 @@
 #include "legik/urdf/robot_description.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 
 #include "legik/error.hpp"
+#include "legik/model/physical_bounds.hpp"
 #include "legik/urdf/urdf_loader.hpp"
 
 namespace legik {
@@ -14,9 +18,33 @@ namespace {
 
 using nlohmann::json;
 
+std::string str(double x) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", x);
+  return s;
+}
+
+// "field 'kp' 1e+300 N·m/rad is beyond the 1e+13 N·m/rad any robot has" (physical_bounds.hpp).
+std::string beyond(const std::string& what, double value, double bound, const char* unit) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0e", bound);
+  return what + " " + str(value) + " " + unit + " is beyond the " + b + " " + unit + " any robot has";
+}
+
 struct Reader {
   const std::string& source;
   [[noreturn]] void fail(const std::string& what) const { throw ModelError(source + ": " + what); }
+
+  // A number() no larger than `bound` (in `unit`).
+  double bounded(const json& j, const char* key, double bound, const char* unit, bool positive = false) const {
+    const double x = number(j, key, positive);
+    if (x > bound) fail(beyond(std::string("field '") + key + "'", x, bound, unit));
+    return x;
+  }
+  double boundedOr(const json& j, const char* key, double fallback, double bound, const char* unit,
+                   bool positive = false) const {
+    return j.contains(key) ? bounded(j, key, bound, unit, positive) : fallback;
+  }
 
   const json& field(const json& j, const char* key) const {
     if (!j.is_object() || !j.contains(key)) fail(std::string("missing field '") + key + "'");
@@ -45,9 +73,15 @@ struct Reader {
 RobotDescription RobotDescription::load(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ModelError(path + ": cannot open the robot description");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+RobotDescription RobotDescription::parse(const std::string& text, const std::string& path) {
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw ModelError(path + ": not valid JSON (" + e.what() + ")");
   }
@@ -70,45 +104,60 @@ RobotDescription RobotDescription::load(const std::string& path) {
       if (!off[k].is_number() || !std::isfinite(off[k].get<double>())) r.fail("leg '" + leg.name + "': 'foot_offset' must be finite numbers");
       leg.foot_offset[k] = off[k].get<double>();
     }
+    if (leg.foot_offset.stableNorm() > bounds::max_length)
+      r.fail("leg '" + leg.name + "': " + beyond("'foot_offset'", leg.foot_offset.stableNorm(), bounds::max_length, "m"));
     if (l.contains("knee")) leg.knee_joint = r.string(l, "knee");
     for (const LegDescription& other : d.legs)
       if (other.name == leg.name) r.fail("two legs named '" + leg.name + "'");
     d.legs.push_back(leg);
   }
-  d.foot_radius = r.number(j, "foot_radius", true);
+  d.foot_radius = r.bounded(j, "foot_radius", bounds::max_length, "m", true);
 
   const json& stance = r.field(j, "stance");
   if (!stance.is_object()) r.fail("'stance' must map joint names to angles");
   for (auto it = stance.begin(); it != stance.end(); ++it) {
     if (!it.value().is_number() || !std::isfinite(it.value().get<double>())) r.fail("stance angle of '" + it.key() + "' must be a finite number");
-    d.stance[it.key()] = it.value().get<double>();
+    const double angle = it.value().get<double>();
+    // A stance value is a joint position: an angle, or a travel for a prismatic joint; the
+    // larger of the two bounds here, the joint's own limits in stanceJoints().
+    if (std::abs(angle) > bounds::max_angle)
+      r.fail(beyond("stance angle of '" + it.key() + "'", angle, bounds::max_angle, "rad"));
+    d.stance[it.key()] = angle;
   }
   if (j.contains("servo")) {
     const json& s = j.at("servo");
-    d.servo.kp = r.number(s, "kp", true);
-    d.servo.kd = r.number(s, "kd");
-    d.servo.armature = r.numberOr(s, "armature", 0.0);
+    d.servo.kp = r.bounded(s, "kp", bounds::max_stiffness, "N·m/rad", true);
+    d.servo.kd = r.bounded(s, "kd", bounds::max_damping, "N·m·s/rad");
+    d.servo.armature = r.boundedOr(s, "armature", 0.0, bounds::max_armature, "kg·m²");
   }
   if (j.contains("torque_limits")) {
     const json& t = j.at("torque_limits");
-    for (auto it = t.begin(); it != t.end(); ++it) d.torque_limits[it.key()] = r.number(t, it.key().c_str(), true);
+    if (!t.is_object()) r.fail("'torque_limits' must map joint names to efforts");
+    for (auto it = t.begin(); it != t.end(); ++it)
+      d.torque_limits[it.key()] = r.bounded(t, it.key().c_str(), bounds::max_effort, "N·m", true);
   }
-  d.friction = r.numberOr(j, "friction", 1.0, true);
+  d.friction = r.boundedOr(j, "friction", 1.0, bounds::max_friction, "", true);
   if (j.contains("gait")) {
     const json& g = j.at("gait");
-    d.gait.period = r.numberOr(g, "period", d.gait.period, true);
-    d.gait.stride = r.numberOr(g, "stride", d.gait.stride, true);
-    d.gait.lift = r.numberOr(g, "lift", d.gait.lift, true);
-    d.gait.margin = r.numberOr(g, "margin", d.gait.margin);
+    if (!g.is_object()) r.fail("'gait' must be an object");
+    d.gait.period = r.boundedOr(g, "period", d.gait.period, bounds::max_gait_period, "s", true);
+    d.gait.stride = r.boundedOr(g, "stride", d.gait.stride, bounds::max_length, "m", true);
+    d.gait.lift = r.boundedOr(g, "lift", d.gait.lift, bounds::max_length, "m", true);
+    d.gait.margin = r.boundedOr(g, "margin", d.gait.margin, bounds::max_length, "m");
     if (g.contains("swing_order")) {
-      for (const json& name : g.at("swing_order")) {
+      const json& order = g.at("swing_order");
+      if (!order.is_array()) r.fail("'swing_order' must list leg names");
+      std::set<std::string> named;
+      for (const json& name : order) {
         if (!name.is_string()) r.fail("'swing_order' must list leg names");
         int found = -1;
         for (size_t i = 0; i < d.legs.size(); ++i)
           if (d.legs[i].name == name.get<std::string>()) found = static_cast<int>(i);
         if (found < 0) r.fail("'swing_order' names unknown leg '" + name.get<std::string>() + "'");
+        if (!named.insert(name.get<std::string>()).second) r.fail("'swing_order' names leg '" + name.get<std::string>() + "' twice");
         d.gait.swing_order.push_back(found);
       }
+      if (named.size() != d.legs.size()) r.fail("'swing_order' must name every leg once");
     }
   }
   if (d.gait.swing_order.empty())
@@ -141,6 +190,10 @@ Eigen::VectorXd RobotDescription::stanceJoints(const Model& model) const {
     } catch (const ModelError&) {
       throw ModelError(source + ": stance names joint '" + joint + "', which " + urdf_path + " does not have");
     }
+    const Body& body = model.body(Model::bodyOfJoint(j));
+    if (angle < body.lower_limit || angle > body.upper_limit)
+      throw ModelError(source + ": stance angle " + str(angle) + " of joint '" + joint + "' is outside its limits [" +
+                       str(body.lower_limit) + ", " + str(body.upper_limit) + "] in " + urdf_path);
     q[j] = angle;
   }
   return q;

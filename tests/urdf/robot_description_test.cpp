@@ -6,6 +6,7 @@
 #include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "legik/error.hpp"
 
@@ -77,6 +78,39 @@ TEST(RobotDescription, BadInputGivesAClearError) {
   expectError(with([](auto& j) { j["legs"][1]["name"] = "fl"; }), "two legs named 'fl'", load);
   expectError(with([](auto& j) { j["stance"]["fl_elbow"] = 0.3; }), "stance names joint 'fl_elbow'", build);
   expectError(with([](auto& j) { j["torque_limits"] = {{"nope", 1.0}}; }), "torque_limits names unknown joint 'nope'", build);
+}
+
+TEST(RobotDescription, AbsurdNumbersGiveAClearError) {
+  expectError(with([](auto& j) { j["legs"][0]["foot_offset"] = {0, 0, -1e308}; }),
+              "leg 'fl': 'foot_offset' 1e+308 m is beyond the 1e+03 m any robot has", load);
+  expectError(with([](auto& j) { j["foot_radius"] = 1e308; }), "field 'foot_radius' 1e+308 m is beyond", load);
+  expectError(with([](auto& j) { j["servo"]["kp"] = 1e300; }), "field 'kp' 1e+300 N·m/rad is beyond the 1e+13", load);
+  expectError(with([](auto& j) { j["servo"]["kd"] = 1e300; }), "field 'kd' 1e+300 N·m·s/rad is beyond", load);
+  expectError(with([](auto& j) { j["servo"]["armature"] = 1e300; }), "field 'armature' 1e+300 kg·m² is beyond", load);
+  expectError(with([](auto& j) { j["torque_limits"] = {{"fl_knee", 1e300}}; }), "field 'fl_knee' 1e+300 N·m is beyond", load);
+  expectError(with([](auto& j) { j["friction"] = 1e6; }), "field 'friction' 1e+06", load);
+  expectError(with([](auto& j) { j["gait"]["period"] = 1e308; }), "field 'period' 1e+308 s is beyond", load);
+  expectError(with([](auto& j) { j["gait"]["stride"] = 1e308; }), "field 'stride' 1e+308 m is beyond", load);
+  expectError(with([](auto& j) { j["gait"]["lift"] = 1e308; }), "field 'lift' 1e+308 m is beyond", load);
+  expectError(with([](auto& j) { j["gait"]["margin"] = 1e308; }), "field 'margin' 1e+308 m is beyond", load);
+  expectError(with([](auto& j) { j["stance"]["fl_knee"] = 1e308; }), "stance angle of 'fl_knee' 1e+308 rad is beyond", load);
+  // Within the bound of any robot, outside this joint's URDF limits [-3.1, 1].
+  expectError(with([](auto& j) { j["stance"]["fl_knee"] = 2.0; }), "stance angle 2 of joint 'fl_knee' is outside its limits [-3.1, 1]", build);
+  expectError(with([](auto& j) { j["gait"]["swing_order"] = {"hr", "hr", "hl", "fl"}; }), "names leg 'hr' twice", load);
+  expectError(with([](auto& j) { j["gait"]["swing_order"] = {"hr", "fl"}; }), "must name every leg once", load);
+  expectError(with([](auto& j) { j["gait"]["swing_order"] = "hr"; }), "'swing_order' must list leg names", load);
+}
+
+TEST(RobotDescription, ParsesTextAsLoadReadsTheFile) {
+  std::ifstream in(kDir + "littledog.robot.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const RobotDescription parsed = RobotDescription::parse(text.str(), kDir + "littledog.robot.json");
+  const RobotDescription loaded = RobotDescription::load(kDir + "littledog.robot.json");
+  EXPECT_EQ(parsed.urdf_path, loaded.urdf_path);
+  EXPECT_EQ(parsed.stance, loaded.stance);
+  EXPECT_EQ(parsed.gait.swing_order, loaded.gait.swing_order);
+  EXPECT_EQ(parsed.servo.armature, loaded.servo.armature);
 }
 
 TEST(RobotDescription, UnknownFootLinkIsReported) {

@@ -46,15 +46,19 @@ struct RobotDescription {
   double friction = 1.0;
   GaitDefaults gait;
 
-  // Throws ModelError "FILE: problem" for a missing file, bad JSON, a missing or mistyped field.
+  // Throws ModelError "FILE: problem" for a missing file, bad JSON, a missing or mistyped field,
+  // or a number beyond legik/model/physical_bounds.hpp.
   static RobotDescription load(const std::string& path);
+  // The same from the file's text; `path` names it in errors and locates a relative "urdf".
+  static RobotDescription parse(const std::string& text, const std::string& path);
 
   // The URDF model with one frame per foot, named "<leg>_foot" (a URDF link of that name at
   // offset zero serves as it is; any other clash is a ModelError).
   Model buildModel() const;
   // Frame index of each leg's foot, in leg order (the model must come from buildModel()).
   std::vector<int> footFrames(const Model& model) const;
-  // The stance joint angles in the model's joint order; throws on an unknown joint name.
+  // The stance joint angles in the model's joint order; throws on an unknown joint name or an
+  // angle outside the joint's limits.
   Eigen::VectorXd stanceJoints(const Model& model) const;
   // Torque limit of each joint in the model's joint order (finite, > 0).
   Eigen::VectorXd torqueLimits(const Model& model) const;
