@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <regex>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
 
@@ -37,13 +36,42 @@ bool finite(const ::urdf::Pose& p) {
          std::isfinite(p.rotation.w);
 }
 
-// Document order of the joints: urdfdom keeps them in a name-sorted map.
+// Document order of the joints: urdfdom keeps them in a name-sorted map. A linear scan of the
+// <joint> start tags' name attributes (comments skipped); the first occurrence of a name counts
+// (a <transmission>'s <joint> comes later). Not a std::regex: libstdc++'s matcher recurses once
+// per character and overflowed the stack on a long attribute (found by fuzz/urdf_fuzzer).
 std::map<std::string, int> jointDocumentOrder(const std::string& xml) {
   std::map<std::string, int> order;
-  static const std::regex joint_tag(R"(<joint\b[^>]*?\bname\s*=\s*["']([^"']+)["'])");
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  const std::size_t n = xml.size();
   int k = 0;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), joint_tag); it != std::sregex_iterator(); ++it)
-    order.emplace((*it)[1].str(), k++);
+  for (std::size_t i = xml.find('<'); i != std::string::npos && i < n; i = xml.find('<', i + 1)) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = xml.find("-->", i + 4);
+      if (i == std::string::npos) break;
+      continue;
+    }
+    if (xml.compare(i, 6, "<joint") != 0 || i + 6 >= n || !space(xml[i + 6])) continue;
+    // Attributes up to the end of the tag: name = "value" | 'value' (values may hold '>').
+    std::size_t p = i + 6;
+    while (p < n) {
+      while (p < n && space(xml[p])) ++p;
+      if (p >= n || xml[p] == '>' || xml[p] == '/') break;
+      const std::size_t key_start = p;
+      while (p < n && !space(xml[p]) && xml[p] != '=' && xml[p] != '>') ++p;
+      const std::string key = xml.substr(key_start, p - key_start);
+      while (p < n && space(xml[p])) ++p;
+      if (p >= n || xml[p] != '=') break;
+      ++p;
+      while (p < n && space(xml[p])) ++p;
+      if (p >= n || (xml[p] != '"' && xml[p] != '\'')) break;
+      const std::size_t close = xml.find(xml[p], p + 1);
+      if (close == std::string::npos) break;
+      if (key == "name") order.emplace(xml.substr(p + 1, close - p - 1), k++);
+      p = close + 1;
+    }
+    i = p - 1;  // the next search starts at p
+  }
   return order;
 }
 

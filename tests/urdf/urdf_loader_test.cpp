@@ -140,6 +140,21 @@ TEST(UrdfLoader, AbsurdMagnitudesGiveAClearError) {
                   "velocity limit 1e+300 rad/s is beyond");
 }
 
+// Found by fuzz/urdf_fuzzer: the joint-order scan was a std::regex, whose matcher recursed once
+// per character of a tag and overflowed the stack on a long attribute of a valid URDF.
+TEST(UrdfLoader, ALongAttributeLoadsAndKeepsTheJointOrder) {
+  const std::string padding(200000, 'x');
+  const std::string xml = robot(link("a") + link("b") + link("c") +
+                                "<!-- <joint name=\"aa\"> in a comment does not count -->"
+                                "<joint note=\"" + padding + "\" name=\"zz\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+                                "<axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>" +
+                                joint("aa", "a", "c"));
+  const Model m = urdf::builderFromString(xml, "long.urdf").build();
+  ASSERT_EQ(m.jointCount(), 2);
+  EXPECT_EQ(m.jointName(0), "zz");  // siblings in document order, not urdfdom's name order
+  EXPECT_EQ(m.jointName(1), "aa");
+}
+
 TEST(UrdfLoader, UnknownFrameNamesAreReported) {
   EXPECT_THROW(urdf::loadModel(kLittleDog, {{"toe", "no_such_link"}}), ModelError);
   const Model m = urdf::loadModel(kLittleDog, {{"toe", "fl_lower", Eigen::Vector3d(0, 0, -0.1)}});
