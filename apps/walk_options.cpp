@@ -1,12 +1,14 @@
 #include "walk_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "legik/error.hpp"
+#include "legik/sim/leg_reach.hpp"
 #include "legik/sim/walk_output.hpp"
 
 namespace legik::cli {
@@ -46,6 +48,14 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   nonNegative(o.lambda_max, "--lambda-max");
   if (!std::isfinite(o.epsilon) || o.epsilon <= 0) throw InvalidArgument("--epsilon must be finite and > 0");
   if (o.cycles < 1) throw InvalidArgument("--cycles must be at least 1, got " + std::to_string(o.cycles));
+  // λ is a damping added to singular values of Jacobians of order 0.1–1 (metres per radian);
+  // beyond 1e3 it only scales the command to zero. ε is such a singular value.
+  for (const auto& [x, what] : {std::pair{o.lambda, "--lambda"}, {o.lambda_max, "--lambda-max"}, {o.epsilon, "--epsilon"}})
+    if (x > 1e3) {
+      char m[96];
+      std::snprintf(m, sizeof m, "%s must be at most 1e3, got %g", what, x);
+      throw InvalidArgument(m);
+    }
   s.controller.method = method;
   s.controller.lambda = o.lambda;
   s.controller.lambda_max = o.lambda_max;
@@ -56,7 +66,8 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   if (o.stride) s.gait.stride = *o.stride;
   if (o.lift) s.gait.lift_height = *o.lift;
   if (o.margin) s.gait.stability_margin = *o.margin;
-  s.validate();
+  s.validate();  // the gait itself, the control rate, the log's memory
+  sim::requireSwingWithinReach(robot, robot.buildModel(), s.gait);
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "legik/error.hpp"
@@ -48,6 +49,36 @@ void WalkSettings::validate() const {
   for (double g : {gains.cog_xy, gains.swing, gains.cog_height, gains.orientation})
     if (!std::isfinite(g) || g < 0) throw InvalidArgument("walk: task gains must be finite and >= 0");
   legik::validate(gait);
+
+  // A swing the control rate cannot resolve is not tracked, it is skipped: the quintic swing
+  // spline needs a handful of ticks to be followed at all; 10 is the least we accept.
+  constexpr double min_swing_ticks = 10.0;
+  const double swing_ticks = gait.period / 4.0 * gait.swing_fraction * control_rate;
+  if (!(swing_ticks >= min_swing_ticks)) {
+    char m[256];
+    std::snprintf(m, sizeof m,
+                  "walk: a period of %g s gives swings of %g control ticks at %g Hz; a swing needs at least %g "
+                  "(a period >= %g s)",
+                  gait.period, swing_ticks, control_rate, min_swing_ticks,
+                  4.0 * min_swing_ticks / (gait.swing_fraction * control_rate));
+    throw InvalidArgument(m);
+  }
+  // The walk preallocates its log, one sample per control tick to the end of the gait (the
+  // cycles, the final COG shift of a quarter-cycle, the settling and a second of standing),
+  // so a long walk is refused here rather than by std::bad_alloc.
+  constexpr double max_log_bytes = 1024.0 * 1024.0 * 1024.0;
+  const double ticks = (gait.cycles * gait.period + gait.period / 4.0 + settle_time + 1.5) * control_rate;
+  const double bytes = ticks * static_cast<double>(sizeof(WalkSample));  // joint vectors come on top
+  if (bytes > max_log_bytes) {
+    char m[256];
+    std::snprintf(m, sizeof m,
+                  "walk: %d cycles of %g s log %.3g control ticks, at least %.3g bytes, beyond the 1 GiB a walk "
+                  "log may take (at most %d cycles of this period)",
+                  gait.cycles, gait.period, ticks, bytes,
+                  static_cast<int>(std::max(0.0, (max_log_bytes / sizeof(WalkSample) / control_rate - gait.period / 4.0 -
+                                                  settle_time - 1.5) / gait.period)));
+    throw InvalidArgument(m);
+  }
 }
 
 WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings& settings)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "legik/error.hpp"
+#include "legik/model/physical_bounds.hpp"
 
 namespace legik {
 namespace {
@@ -19,6 +20,12 @@ std::string str(double v) {
 
 void requirePositive(const char* name, double v) {
   if (!std::isfinite(v) || !(v > 0.0)) fail(std::string(name) + " must be finite and > 0, got " + str(v));
+}
+
+// A bound from legik/model/physical_bounds.hpp: no gait of any robot goes beyond it.
+void requireAtMost(const char* name, double v, double bound, const char* unit) {
+  if (v > bound)
+    fail(std::string(name) + " " + str(v) + " " + unit + " is beyond the " + str(bound) + " " + unit + " any robot walks");
 }
 
 }  // namespace
@@ -37,6 +44,12 @@ void validate(const GaitParameters& p) {
   if (!std::isfinite(p.cog_centering) || p.cog_centering < 0.0 || p.cog_centering > 1.0) {
     fail("cog_centering must be in [0, 1], got " + str(p.cog_centering));
   }
+  // Lengths of a robot of at most bounds::max_length; the robot-specific limits (the legs'
+  // reach, the support triangles' size, the control rate) are checked by the walk.
+  requireAtMost("period", p.period, bounds::max_gait_period, "s");
+  requireAtMost("stride", p.stride, bounds::max_length, "m");
+  requireAtMost("lift_height", p.lift_height, bounds::max_length, "m");
+  requireAtMost("stability_margin", p.stability_margin, bounds::max_length, "m");
   if (p.cycles < 1) fail("cycles must be >= 1, got " + std::to_string(p.cycles));
   bool seen[4] = {false, false, false, false};
   bool permutation = true;

@@ -1,0 +1,19 @@
+// Whether a gait's swing stays within the legs' reach, checked before a walk is simulated.
+#pragma once
+
+#include "legik/locomotion/gait_parameters.hpp"
+#include "legik/model/model.hpp"
+#include "legik/urdf/robot_description.hpp"
+
+namespace legik::sim {
+
+// Throws InvalidArgument ("impossible gait: a lift of 1e+308 m takes leg 'fl' to 1e+308 m from
+// its hip, beyond its reach of 0.2 m") if a swing apex leaves a leg's reach. In the body
+// frame a crawl moves a foot about ±3/4 stride around its stance position (half a stride of
+// body advance plus the COG sway) and lifts it by lift_height at mid-swing; the apex is
+// taken at the worse end of that excursion. The reach is the sum of the leg's segment
+// lengths from its first joint (a leg's body chain up to the base) to the foot. `model` is
+// robot.buildModel().
+void requireSwingWithinReach(const RobotDescription& robot, const Model& model, const GaitParameters& gait);
+
+}  // namespace legik::sim
