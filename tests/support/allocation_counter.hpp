@@ -1,13 +1,15 @@
 // Counts heap allocations made by this thread, to test the "no allocation after construction"
-// promise of workspaces. The global operator new/delete replacements live in
-// allocation_counter.cpp, which each test program that uses this header links once.
+// promise of workspaces. The counting (a malloc interposer, or under AddressSanitizer its
+// allocation hook) lives in allocation_counter.cpp, which each test program links once;
+// tests/core/allocation_counter_test.cpp proves it sees an allocation.
 #pragma once
 
 #include <cstddef>
 
 namespace legik::testing {
 
-// Number of calls to operator new (any form) made by the calling thread so far.
+// Number of heap allocations (malloc and friends, so every operator new) made by the calling
+// thread so far.
 std::size_t allocationCount();
 
 // Counts the allocations made while it is alive.
