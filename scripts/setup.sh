@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev liborocos-kdl-dev                            # tests, benchmarks, peer
   libcli11-dev nlohmann-json3-dev     # command line, robot description / summaries
   ffmpeg python3-matplotlib           # video, figures
+  clang-14 libclang-rt-14-dev         # sanitizer build and libFuzzer targets (scripts/test.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -29,4 +29,4 @@ set_tests_properties(cli.kinematics_demo PROPERTIES PASS_REGULAR_EXPRESSION "COG
 # Offscreen rendering works headless (EGL or OSMesa) and ffmpeg writes the clip and the still.
 add_test(NAME cli.video
          COMMAND sh -c "rm -f '${_out}/v.mp4' '${_out}/v.png' && '$<TARGET_FILE:legik>' walk --cycles 1 --no-figures --no-physics-floor --out '${_out}' --video '${_out}/v.mp4' && test -s '${_out}/v.mp4' && test -s '${_out}/v.png'")
-set_tests_properties(cli.video PROPERTIES TIMEOUT 600)
+set_tests_properties(cli.video PROPERTIES TIMEOUT 600 LABELS long)

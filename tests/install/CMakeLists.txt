@@ -7,4 +7,4 @@ add_test(NAME install.find_package_consumer
            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
            -DLITTLEDOG_URDF=${PROJECT_SOURCE_DIR}/robots/littledog/littledog.urdf
            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
-set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600 LABELS install)

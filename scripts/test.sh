@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Every test, as CI runs them (after scripts/setup.sh, which installs and builds build/):
+#  1. the Release tests (build/);
+#  2. the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, clang,
+#     -fno-sanitize-recover=all), except those labelled `long` or `install` (below);
+#  3. the fuzz targets on the loaders, 20 000 inputs each (scripts/fuzz.sh).
+#   scripts/test.sh [JOBS]   (default: 2)
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=${1:-2}
+cd "$here"
+
+echo "== Release tests"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== ASan + UBSan build"
+# -O1: fast enough to run the walks, quick to compile; assertions (Eigen's bounds checks) on.
+cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Sanitize \
+  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DLEGIK_FUZZ=ON -DLEGIK_BUILD_BENCH=OFF >/dev/null
+cmake --build build-asan -j"$jobs"
+
+echo "== ASan + UBSan tests"
+# Not under the sanitizers: `long` (cli.video: offscreen rendering in the uninstrumented
+# MuJoCo + Mesa llvmpipe, ~20 s in Release) and `install` (the consumer project is built
+# without the sanitizer flags, so it cannot link the instrumented libraries). The Release
+# run above keeps both.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'long|install'
+
+echo "== Fuzz"
+bash scripts/fuzz.sh build-asan 20000 240
