@@ -116,6 +116,8 @@ TEST(UrdfLoader, BadInputGivesAClearError) {
   expectLoadError("massless", robot("<link name=\"a\"/><link name=\"b\"/>" + joint("j", "a", "b")), "total mass");
   expectLoadError("floating", robot(link("a") + link("b") + joint("j", "a", "b", "floating")), "floating");
   expectLoadError("planar", robot(link("a") + link("b") + joint("j", "a", "b", "planar")), "planar");
+  // Found by fuzz/urdf_fuzzer: urdfdom quotes the bad type with its line break; still one line.
+  expectLoadError("newline_type", robot(link("a") + link("b") + joint("j", "a", "b", "revolut\n")), "no known type [revolut\\n]");
   expectLoadError("nan_origin", robot(link("a") + link("b") + joint("j", "a", "b", "revolute", "<origin xyz=\"0 nan 0\"/>")), "[nan]");
   expectLoadError("inf_mass",
                   robot(link("a") + "<link name=\"b\"><inertial><mass value=\"inf\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>" + joint("j", "a", "b")),
