@@ -82,7 +82,8 @@ RobotDescription RobotDescription::parse(const std::string& text, const std::str
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Also out_of_range: a number beyond double ("1e400"), found by fuzz/robot_description_fuzzer.
     throw ModelError(path + ": not valid JSON (" + e.what() + ")");
   }
   const Reader r{path};

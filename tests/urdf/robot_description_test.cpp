@@ -70,6 +70,7 @@ TEST(RobotDescription, BadInputGivesAClearError) {
     EXPECT_STREQ(e.what(), "/nonexistent/robot.json: cannot open the robot description");
   }
   expectError("{ \"name\": ", "not valid JSON", load);
+  expectError("{ \"name\": 1e400 }", "not valid JSON", load);  // beyond double: out_of_range, not parse_error
   expectError(with([](auto& j) { j.erase("legs"); }), "missing field 'legs'", load);
   expectError(with([](auto& j) { j["foot_radius"] = -0.01; }), "'foot_radius' must be a finite positive", load);
   expectError(with([](auto& j) { j["servo"]["kp"] = "stiff"; }), "'kp' must be a number", load);
