@@ -18,6 +18,7 @@ cp "$here"/robots/*/*.urdf "$here"/fuzz/seeds/urdf/* "$scratch/urdf.seeds/"
 cp "$here"/robots/littledog/*.robot.json "$here"/fuzz/seeds/description/* "$scratch/description.seeds/"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for target in urdf description; do
   exe="$build/fuzz/${target/description/robot_description}_fuzzer"

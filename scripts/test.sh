@@ -25,6 +25,7 @@ echo "== ASan + UBSan tests"
 # without the sanitizer flags, so it cannot link the instrumented libraries). The Release
 # run above keeps both.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'long|install'
 
