@@ -39,7 +39,8 @@ bool finite(const ::urdf::Pose& p) {
 // Document order of the joints: urdfdom keeps them in a name-sorted map. A linear scan of the
 // <joint> start tags' name attributes (comments skipped); the first occurrence of a name counts
 // (a <transmission>'s <joint> comes later). Not a std::regex: libstdc++'s matcher recurses once
-// per character and overflowed the stack on a long attribute (found by fuzz/urdf_fuzzer).
+// per character and overflowed the stack on a long attribute (a crafted input run through
+// fuzz/urdf_fuzzer under ASan).
 std::map<std::string, int> jointDocumentOrder(const std::string& xml) {
   std::map<std::string, int> order;
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };

@@ -142,7 +142,7 @@ TEST(UrdfLoader, AbsurdMagnitudesGiveAClearError) {
                   "velocity limit 1e+300 rad/s is beyond");
 }
 
-// Found by fuzz/urdf_fuzzer: the joint-order scan was a std::regex, whose matcher recursed once
+// Seen under fuzz/urdf_fuzzer: the joint-order scan was a std::regex, whose matcher recursed once
 // per character of a tag and overflowed the stack on a long attribute of a valid URDF.
 TEST(UrdfLoader, ALongAttributeLoadsAndKeepsTheJointOrder) {
   const std::string padding(200000, 'x');
