@@ -15,6 +15,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev     # command line, robot description / summaries
   ffmpeg python3-matplotlib           # video, figures
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+  clang-14 libclang-rt-14-dev         # sanitizer build and libFuzzer targets (scripts/test.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -12,6 +12,15 @@ legik_cli_error(negative_stride "stride must be finite and > 0" walk --stride -0
 legik_cli_error(nan_stride "stride must be finite" walk --stride nan --out ${_out})
 legik_cli_error(zero_period "period must be finite and > 0" walk --period 0 --out ${_out})
 legik_cli_error(huge_margin "impossible gait" walk --margin 0.2 --out ${_out})
+# Finite but absurd values: refused before simulating (no std::bad_alloc, no walk that falls).
+legik_cli_error(too_many_cycles "beyond the 1 GiB a walk log may take" compare --cycles 100000000 --out ${_out})
+legik_cli_error(unresolvable_period "a swing needs at least 10" walk --period 1e-9 --out ${_out})
+legik_cli_error(huge_period "period 1e+308 s is beyond" walk --period 1e308 --out ${_out})
+legik_cli_error(huge_lift "lift_height 1e+308 m is beyond" walk --lift 1e308 --out ${_out})
+legik_cli_error(unreachable_lift "impossible gait: a lift of 0.4 m" walk --lift 0.4 --out ${_out})
+legik_cli_error(huge_stride "stride 1e+308 m is beyond" walk --stride 1e308 --out ${_out})
+legik_cli_error(huge_margin_absurd "stability_margin 1e+308 m is beyond" walk --margin 1e308 --out ${_out})
+legik_cli_error(huge_lambda "--lambda must be at most 1e3" walk --lambda 1e308 --out ${_out})
 legik_cli_error(missing_robot "robot" walk --robot /nonexistent.json --out ${_out})
 legik_cli_error(unknown_option "--bogus" walk --bogus)
 add_test(NAME cli.kinematics_demo COMMAND $<TARGET_FILE:legik> kinematics)
@@ -20,7 +29,7 @@ set_tests_properties(cli.kinematics_demo PROPERTIES PASS_REGULAR_EXPRESSION "COG
 # Offscreen rendering works headless (EGL or OSMesa) and ffmpeg writes the clip and the still.
 add_test(NAME cli.video
          COMMAND sh -c "rm -f '${_out}/v.mp4' '${_out}/v.png' && '$<TARGET_FILE:legik>' walk --cycles 1 --no-figures --no-physics-floor --out '${_out}' --video '${_out}/v.mp4' && test -s '${_out}/v.mp4' && test -s '${_out}/v.png'")
-set_tests_properties(cli.video PROPERTIES TIMEOUT 600)
+set_tests_properties(cli.video PROPERTIES TIMEOUT 600 LABELS long)
 
 # A Drake-flavoured URDF (capsules, limits without effort, <frame> feet, drake: elements): the
 # command warns once per kind of leniency on stderr, and the robot walks a cycle without falling.

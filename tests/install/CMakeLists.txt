@@ -9,4 +9,4 @@ add_test(NAME install.find_package_consumer
            -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
            -DWITH_SIM=${LEGIK_BUILD_SIM}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
-set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600 LABELS install)

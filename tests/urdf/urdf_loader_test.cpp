@@ -116,10 +116,45 @@ TEST(UrdfLoader, BadInputGivesAClearError) {
   expectLoadError("massless", robot("<link name=\"a\"/><link name=\"b\"/>" + joint("j", "a", "b")), "total mass");
   expectLoadError("floating", robot(link("a") + link("b") + joint("j", "a", "b", "floating")), "floating");
   expectLoadError("planar", robot(link("a") + link("b") + joint("j", "a", "b", "planar")), "planar");
+  // Found by fuzz/urdf_fuzzer: urdfdom quotes the bad type with its line break; still one line.
+  expectLoadError("newline_type", robot(link("a") + link("b") + joint("j", "a", "b", "revolut\n")), "no known type [revolut\\n]");
   expectLoadError("nan_origin", robot(link("a") + link("b") + joint("j", "a", "b", "revolute", "<origin xyz=\"0 nan 0\"/>")), "[nan]");
   expectLoadError("inf_mass",
                   robot(link("a") + "<link name=\"b\"><inertial><mass value=\"inf\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>" + joint("j", "a", "b")),
                   "not a valid URDF");
+}
+
+// A mutated URDF of finite but absurd numbers is refused by the builder, with the file named.
+TEST(UrdfLoader, AbsurdMagnitudesGiveAClearError) {
+  auto heavyLink = [](const std::string& mass, const std::string& i) {
+    return "<link name=\"b\"><inertial><mass value=\"" + mass + "\"/><inertia ixx=\"" + i + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + i +
+           "\" iyz=\"0\" izz=\"" + i + "\"/></inertial></link>";
+  };
+  expectLoadError("far_joint", robot(link("a") + link("b") + joint("fl_knee", "a", "b", "revolute", "<origin xyz=\"0 0 1e308\"/>")),
+                  "joint 'fl_knee': origin offset 1e+308 m is beyond the 1e+03 m any robot has");
+  expectLoadError("heavy_link", robot(link("a") + heavyLink("1e21", "1") + joint("j", "a", "b")), "link 'b': mass 1e+21 kg is beyond");
+  expectLoadError("huge_inertia", robot(link("a") + heavyLink("1", "1e300") + joint("j", "a", "b")), "link 'b': inertia entry 1e+300");
+  expectLoadError("far_com",
+                  robot(link("a") + "<link name=\"b\"><inertial><origin xyz=\"1e308 0 0\"/><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>" + joint("j", "a", "b")),
+                  "link 'b': COM offset 1e+308 m is beyond");
+  expectLoadError("fast_joint",
+                  robot(link("a") + link("b") + "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1e300\"/></joint>"),
+                  "velocity limit 1e+300 rad/s is beyond");
+}
+
+// Seen under fuzz/urdf_fuzzer: the joint-order scan was a std::regex, whose matcher recursed once
+// per character of a tag and overflowed the stack on a long attribute of a valid URDF.
+TEST(UrdfLoader, ALongAttributeLoadsAndKeepsTheJointOrder) {
+  const std::string padding(200000, 'x');
+  const std::string xml = robot(link("a") + link("b") + link("c") +
+                                "<!-- <joint name=\"aa\"> in a comment does not count -->"
+                                "<joint note=\"" + padding + "\" name=\"zz\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+                                "<axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>" +
+                                joint("aa", "a", "c"));
+  const Model m = urdf::builderFromString(xml, "long.urdf").build();
+  ASSERT_EQ(m.jointCount(), 2);
+  EXPECT_EQ(m.jointName(0), "zz");  // siblings in document order, not urdfdom's name order
+  EXPECT_EQ(m.jointName(1), "aa");
 }
 
 TEST(UrdfLoader, UnknownFrameNamesAreReported) {
