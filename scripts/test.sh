@@ -16,7 +16,7 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 echo "== ASan + UBSan build"
 # -O1: fast enough to run the walks, quick to compile; assertions (Eigen's bounds checks) on.
 cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Sanitize \
-  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DLEGIK_FUZZ=ON -DLEGIK_BUILD_BENCH=OFF >/dev/null
+  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DLEGIK_FUZZ=ON -DLEGIK_BUILD_BENCH=OFF -DLEGIK_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
 
 echo "== ASan + UBSan tests"
