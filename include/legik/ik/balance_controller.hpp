@@ -13,7 +13,12 @@
 //      J_B = [J_stance; J_cogxy],          ẋ_B = [0; ẋ_cogxy],
 //      J_P = [J_rpy; J_cogz],              ẋ_P = [ω_d; ż_cog].
 // In four-leg stance there is no swing block (J_A = J_B). Every Jacobian has nv = n + 6
-// columns ordered as v = [q̇_r; ṗ_b; ω_b] (SPEC §1). The stance constraints' target is 0.
+// columns ordered as v = [q̇_r; ṗ_b; ω_b] (SPEC §1). The stance constraints' target is 0 at the
+// velocity level; BalanceTasks::stance_velocity gives another one.
+//
+// The same linear algebra solves the acceleration level (SPEC §10): with q̇ → a and every
+// target ẋ → ẍ* − J̇v (the stance feet: 0 − J̇_stance v), each method reads J a = ẍ* − J̇v level
+// by level. The solver does not know which level it solves; the caller's targets say it.
 // (Internally J_A is stored as [J_stance; J_cogxy; J_swing] so that J_B is its top rows;
 // J_A# ẋ_A and N_A do not depend on the order of the rows.)
 //
@@ -89,6 +94,9 @@ struct BalanceTasks {
   Eigen::Ref<const Eigen::MatrixXd> swing = Eigen::Map<const Eigen::MatrixXd>(nullptr, 0, 0);
   Eigen::Ref<const Eigen::VectorXd> swing_velocity =  // ẋ_swing: 3 (or 0)
       Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
+  // The stance rows' target: empty (the default) for 0, the velocity level's "feet do not
+  // move"; otherwise one entry per stance row, e.g. −J̇_stance v at the acceleration level.
+  Eigen::Ref<const Eigen::VectorXd> stance_velocity = Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
 };
 
 // The solution and its diagnostics. Construct once with nv; solve() fills it in place.
@@ -104,7 +112,7 @@ struct BalanceResult {
   double lambda = 0.0;               // λ used (0 in method 1)
   double sigma_min_A = 0.0;          // σ_min of J_A
   double sigma_min_B = 0.0;          // σ_min of J_B
-  double constraint_residual = 0.0;  // ‖J_stance q̇‖ (the stance task's error: its target is 0)
+  double constraint_residual = 0.0;  // ‖J_stance q̇ − target‖ (the stance task's error; target 0 by default)
   double swing_error = 0.0;          // ‖J_swing q̇ − ẋ_swing‖ (0 without swing leg)
   double cogxy_error = 0.0;          // ‖J_cogxy q̇ − ẋ_cogxy‖
   double posture_error = 0.0;        // ‖J_P q̇ − ẋ_P‖
@@ -150,7 +158,7 @@ class BalanceController {
   SolveStatus method3(double lambda, Eigen::Ref<Eigen::VectorXd> qdot);  // (23)
   void evaluate(BalanceResult& result);
 
-  // The loaded desired velocities ẋ_A = [0; ẋ_cogxy; ẋ_swing], ẋ_B (its top), ẋ_swing, ẋ_P.
+  // The loaded desired velocities ẋ_A = [ẋ_stance; ẋ_cogxy; ẋ_swing], ẋ_B (its top), ẋ_swing, ẋ_P.
   Eigen::VectorBlock<Eigen::VectorXd> xA() { return xA_.head(A_.rows()); }
   Eigen::VectorBlock<Eigen::VectorXd> xB() { return xA_.head(B_.rows()); }
   Eigen::VectorBlock<Eigen::VectorXd> xSwing() { return xA_.segment(B_.rows(), swing_rows_); }
@@ -161,7 +169,7 @@ class BalanceController {
   int stance_rows_ = 0, swing_rows_ = 0, cogxy_rows_ = 0, posture_rows_ = 0;
 
   // J_A = [J_stance; J_cogxy; J_swing] lives in A_ (J_B = its top rows, copied into B_).
-  Eigen::VectorXd xA_;  // [0; ẋ_cogxy; ẋ_swing]
+  Eigen::VectorXd xA_;  // [ẋ_stance (0 by default); ẋ_cogxy; ẋ_swing]
   Eigen::VectorXd xP_;  // ẋ_P
   PseudoInverse A_, B_, swing_, P_;
   PseudoInverse posture_gain_;  // J_P N J_P# (compensated posture)

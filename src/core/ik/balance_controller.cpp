@@ -109,6 +109,7 @@ void BalanceController::load(const BalanceTasks& t) {
   requireSize("swing_velocity", t.swing_velocity.size(), t.swing.rows());
   requireSize("cogxy_velocity", t.cogxy_velocity.size(), t.cogxy.rows());
   requireSize("posture_velocity", t.posture_velocity.size(), t.posture.rows());
+  if (t.stance_velocity.size() != 0) requireSize("stance_velocity", t.stance_velocity.size(), t.stance.rows());
   stance_rows_ = static_cast<int>(t.stance.rows());
   cogxy_rows_ = static_cast<int>(t.cogxy.rows());
   swing_rows_ = static_cast<int>(t.swing.rows());
@@ -122,7 +123,11 @@ void BalanceController::load(const BalanceTasks& t) {
   JA.middleRows(stance_rows_, cogxy_rows_) = t.cogxy;
   JA.middleRows(rows_B, swing_rows_) = t.swing;
   A_.endMatrix();
-  xA_.head(stance_rows_).setZero();  // stance feet do not move
+  if (t.stance_velocity.size() == 0) {
+    xA_.head(stance_rows_).setZero();  // stance feet do not move
+  } else {
+    xA_.head(stance_rows_) = t.stance_velocity;
+  }
   xA_.segment(stance_rows_, cogxy_rows_) = t.cogxy_velocity;
   xA_.segment(rows_B, swing_rows_) = t.swing_velocity;
   xP_.head(posture_rows_) = t.posture_velocity;
@@ -245,7 +250,7 @@ void BalanceController::evaluate(BalanceResult& result) {
   const int rows_B = B_.rows(), rows_A = A_.rows();
   auto JAq = rows_work_.head(rows_A);
   JAq.noalias() = A_.matrix() * result.qdot;
-  result.constraint_residual = JAq.head(stance_rows_).norm();
+  result.constraint_residual = (JAq.head(stance_rows_) - xA_.head(stance_rows_)).norm();
   result.cogxy_error = (JAq.segment(stance_rows_, cogxy_rows_) -
                         xA_.segment(stance_rows_, cogxy_rows_)).norm();
   result.swing_error = (JAq.segment(rows_B, swing_rows_) - xA_.segment(rows_B, swing_rows_)).norm();
