@@ -3,6 +3,13 @@
 // swing foot, COG xy, base orientation, COG height), desired task velocities by feedback
 // law (24), and one of the three prioritized controllers. Allocation-free after construction;
 // the contact set may change on every tick.
+//
+// Two levels, the same tasks and solver (SPEC §10):
+//  - Velocity (the paper): J q̇ = ẋ* with ẋ* from law (24); the result is q̇.
+//  - Acceleration: J a = ẍ* − J̇v with ẍ* = ẍ_d + K_d (ẋ_d − ẋ) + K_p (x_d − x), the measured
+//    task velocities ẋ = J v and drifts J̇v from the measured state (q, v); the stance feet ask
+//    ẍ* = −D ẋ_foot (D = stance_damping, 0: the exact constraint ẍ = 0). The result's `qdot`
+//    then holds a. Turning a into torques: QuadrupedTorqueController.
 #pragma once
 
 #include <array>
@@ -13,6 +20,7 @@
 #include "legik/model/data.hpp"
 #include "legik/model/model.hpp"
 #include "legik/locomotion/quintic_spline.hpp"
+#include "legik/locomotion/task_feedback.hpp"
 #include "legik/ik/swing_distortion.hpp"
 
 namespace legik {
@@ -25,6 +33,21 @@ struct TaskGains {
   double swing = 40.0;
   double cog_height = 5.0;
   double orientation = 5.0;
+};
+
+// PD gains of the acceleration-level law, K_p in 1/s², K_d in 1/s. Each task is a unit mass
+// driven by ẍ = K_p e − K_d ė, critically damped at K_d = 2√K_p, natural frequency ω = √K_p.
+// Chosen for LittleDog at 500 Hz (ω·dt ≤ 0.06 everywhere, far inside the sampled loop's
+// stability): the COG and the attitude at ω = 10 rad/s (a 0.1 s time constant against a 0.5 s
+// swing, 3× faster than the servo mode's 5/s), the swing foot at ω = 30 rad/s (tracks the
+// 0.5 s minimum-jerk swing within a millimetre with 25 mm of lift). Stance damping 10/s pulls
+// a slipping foot's velocity to 0 in ~0.1 s without fighting the contact.
+struct AccelerationGains {
+  FeedbackGains cog_xy{100.0, 20.0};
+  FeedbackGains swing{900.0, 60.0};
+  FeedbackGains cog_height{100.0, 20.0};
+  FeedbackGains orientation{100.0, 20.0};
+  double stance_damping = 10.0;  // 1/s
 };
 
 // What the gait asks for on this tick.
@@ -40,8 +63,14 @@ struct QuadrupedReferences {
 class QuadrupedController {
  public:
   // `foot_frames`: the four feet's frame indices, in leg order.
+  // The velocity level (the paper) with law (24)'s gains.
   QuadrupedController(const Model& model, const std::array<int, 4>& foot_frames, const BalanceConfig& config = {},
                       const TaskGains& gains = {});
+  // The acceleration level with its PD gains.
+  QuadrupedController(const Model& model, const std::array<int, 4>& foot_frames, const BalanceConfig& config,
+                      const AccelerationGains& gains);
+
+  ControlLevel level() const { return level_; }
 
   void setConfig(const BalanceConfig& config) { solver_.setConfig(config); }
   const BalanceConfig& config() const { return solver_.config(); }
@@ -50,7 +79,10 @@ class QuadrupedController {
 
   // One tick, in two stages: the kinematics at the measured configuration (after which the
   // feet and COG below are current, e.g. for the gait to re-plan from), then the solve.
+  // setConfiguration takes v = 0 (all the velocity level needs); setState also the measured
+  // velocity v (nv), for the acceleration level's ẋ = J v and drifts J̇v.
   void setConfiguration(const Configuration& measured);
+  void setState(const Configuration& measured, const Eigen::Ref<const Eigen::VectorXd>& v);
   const BalanceResult& solve(const QuadrupedReferences& refs);
   // Both stages.
   const BalanceResult& update(const Configuration& measured, const QuadrupedReferences& refs) {
@@ -63,20 +95,36 @@ class QuadrupedController {
   const Eigen::Vector3d& footPosition(int leg) const { return data_.frame_position[feet_[leg]]; }
   const Eigen::Vector3d& cog() const { return data_.cog; }
   const BalanceResult& result() const { return result_; }
+  // The stacked Jacobians of the feet constrained on the last solve (3 rows each, leg order),
+  // J_c of the contact-consistent inverse dynamics; and the right-hand sides of the last solve.
+  Eigen::Block<const Eigen::MatrixXd> stanceJacobian() const { return stance_.topRows(stance_rows_); }
+  const Eigen::VectorXd& swingTarget() const { return swing_velocity_; }     // 3
+  const Eigen::VectorXd& cogxyTarget() const { return cogxy_velocity_; }     // 2
+  const Eigen::VectorXd& postureTarget() const { return posture_velocity_; } // 4
+  Eigen::VectorBlock<const Eigen::VectorXd> stanceTarget() const { return stance_target_.head(stance_rows_); }
   // Equation (25) of the last swing tick (zeros when the last tick had no swing leg).
   const SwingDistortionResult& distortion() const { return distortion_; }
   // Whether the last tick computed (25) (a swing tick with setComputeDistortion(true)).
   bool distortionComputed() const { return distortion_computed_; }
 
  private:
+  QuadrupedController(const Model& model, const std::array<int, 4>& foot_frames, const BalanceConfig& config,
+                      ControlLevel level, const AccelerationGains& gains);
   void buildTasks(const QuadrupedReferences& refs);
 
   const Model& model_;
   std::array<int, 4> feet_;
-  TaskGains gains_;
+  ControlLevel level_;
+  AccelerationGains gains_;  // K_p only (and no stance damping) at the velocity level
   Data data_;
   std::array<Matrix3X, 4> foot_jacobian_;
   Matrix3X cog_jacobian_;
+  // Measured task velocities J v and drifts J̇v (0 at the velocity level, or with v = 0).
+  Eigen::VectorXd v_;
+  std::array<Eigen::Vector3d, 4> foot_velocity_, foot_drift_;
+  Eigen::Vector3d cog_velocity_ = Eigen::Vector3d::Zero(), cog_drift_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_angular_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::VectorXd stance_target_;
   Eigen::MatrixXd stance_, swing_, cogxy_, posture_;  // at capacity; used as top rows
   Eigen::VectorXd swing_velocity_, cogxy_velocity_, posture_velocity_;
   int stance_rows_ = 0;
