@@ -1,0 +1,55 @@
+#include "legik/locomotion/quadruped_torque_controller.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "legik/error.hpp"
+#include "legik/model/dynamics.hpp"
+
+namespace legik {
+
+namespace {
+BalanceConfig withPostureDamping(BalanceConfig config, double damping) {
+  config.posture_damping = damping;
+  return config;
+}
+}  // namespace
+
+QuadrupedTorqueController::QuadrupedTorqueController(const Model& model, const std::array<int, 4>& foot_frames,
+                                                     const TorqueControlSettings& settings)
+    : model_(model),
+      armature_(settings.joint_armature),
+      posture_damping_(settings.posture_damping),
+      tasks_(model, foot_frames, withPostureDamping(settings.controller, settings.posture_damping), settings.gains),
+      dynamics_data_(model),
+      M_(Eigen::MatrixXd::Zero(model.velocityCount(), model.velocityCount())),
+      h_(Eigen::VectorXd::Zero(model.velocityCount())),
+      inverse_dynamics_(model.jointCount(), 4) {
+  if (!std::isfinite(armature_) || armature_ < 0)
+    throw InvalidArgument("QuadrupedTorqueController: joint armature must be finite and >= 0, got " +
+                          std::to_string(armature_));
+  if (!std::isfinite(settings.friction) || settings.friction < 0)
+    throw InvalidArgument("QuadrupedTorqueController: friction must be finite and >= 0, got " +
+                          std::to_string(settings.friction));
+  inverse_dynamics_.setFriction(settings.friction);
+  if (settings.torque_limits.size() > 0) inverse_dynamics_.setTorqueLimits(settings.torque_limits);
+}
+
+void QuadrupedTorqueController::setConfig(const BalanceConfig& config) {
+  tasks_.setConfig(withPostureDamping(config, posture_damping_));
+}
+
+void QuadrupedTorqueController::setState(const Configuration& q, const Eigen::Ref<const Eigen::VectorXd>& v) {
+  tasks_.setState(q, v);
+  legik::massMatrix(model_, dynamics_data_, q, M_);
+  M_.diagonal().head(model_.jointCount()).array() += armature_;
+  legik::nonlinearEffects(model_, dynamics_data_, q, v, h_);
+}
+
+const ContactTorques& QuadrupedTorqueController::solve(const QuadrupedReferences& refs) {
+  const BalanceResult& a = tasks_.solve(refs);
+  // J_c = the rows the solve held as stance constraints: the forces act where a keeps the feet.
+  return inverse_dynamics_.solve(M_, h_, tasks_.stanceJacobian(), a.qdot);
+}
+
+}  // namespace legik
