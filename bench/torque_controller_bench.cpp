@@ -1,0 +1,71 @@
+// One torque-mode controller tick on LittleDog (issue 8, goal ≤ 20 µs median): kinematics,
+// task velocities and drifts J̇v, M(q) by CRBA (+ armature), h(q, v) by RNEA, the prioritized
+// solve at the acceleration level, the contact-consistent torques and forces. The contact set
+// alternates 4 → 3 → 4 legs, as the crawl does.
+//   ./build/bench/torque_controller_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "legik/locomotion/quadruped_torque_controller.hpp"
+#include "legik/model/kinematics.hpp"
+#include "legik/urdf/robot_description.hpp"
+
+namespace {
+
+using namespace legik;
+
+struct Setup {
+  RobotDescription robot = RobotDescription::load(std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json");
+  Model model = robot.buildModel();
+  std::array<int, 4> feet{};
+  Configuration q = Configuration::neutral(model);
+  Eigen::VectorXd v;
+  QuadrupedReferences four, three;
+  Setup() {
+    const std::vector<int> f = robot.footFrames(model);
+    for (int leg = 0; leg < 4; ++leg) feet[leg] = f[leg];
+    q.joints = robot.stanceJoints(model);
+    q.base_position.z() = 0.14;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.2, 0.2);
+    v = Eigen::VectorXd::NullaryExpr(model.velocityCount(), [&] { return u(rng); });
+    Data data(model);
+    forwardKinematics(model, data, q);
+    centerOfGravity(model, data);
+    four.cog.position = data.cog.head<2>() + Eigen::Vector2d(0.003, 0.001);
+    four.cog_height = data.cog.z();
+    three = four;
+    three.stance[3] = false;
+    three.swing_leg = 3;
+    three.swing.position = data.frame_position[feet[3]] + Eigen::Vector3d(0.0, 0.0, 0.01);
+  }
+};
+
+void tick(benchmark::State& state, BalanceMethod method) {
+  static const Setup s;
+  TorqueControlSettings settings;
+  settings.controller.method = method;
+  settings.controller.sigma_min_diagnostics = false;  // as a deployed loop would run
+  settings.joint_armature = s.robot.servo.armature;
+  settings.torque_limits = s.robot.torqueLimits(s.model);
+  QuadrupedTorqueController c(s.model, s.feet, settings);
+  long i = 0;
+  for (auto _ : state) {
+    c.setState(s.q, s.v);
+    benchmark::DoNotOptimize(c.solve((i++ % 3 == 0) ? s.four : s.three).tau.data());
+  }
+}
+
+void BM_TorqueTick_Method1(benchmark::State& st) { tick(st, BalanceMethod::Method1); }
+void BM_TorqueTick_Method2(benchmark::State& st) { tick(st, BalanceMethod::Method2); }
+void BM_TorqueTick_Method3(benchmark::State& st) { tick(st, BalanceMethod::Method3); }
+void BM_TorqueTick_AdaptiveMethod3(benchmark::State& st) { tick(st, BalanceMethod::AdaptiveMethod3); }
+BENCHMARK(BM_TorqueTick_Method1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TorqueTick_Method2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TorqueTick_Method3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TorqueTick_AdaptiveMethod3)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
