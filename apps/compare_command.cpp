@@ -23,7 +23,8 @@ void addCompareCommand(CLI::App& app) {
                                  BalanceMethod::AdaptiveMethod3}) {
       const sim::WalkSettings settings = makeSettings(robot, *o, method);
       if (runs.empty())
-        std::cout << "legik compare: " << robot.name << ", " << settings.gait.cycles << " cycles of "
+        std::cout << "legik compare: " << robot.name << ", " << toString(settings.control) << " control, "
+                  << settings.gait.cycles << " cycles of "
                   << settings.gait.period << " s, stride " << settings.gait.stride << " m, lambda " << o->lambda << "\n";
       runs.push_back(runAndSave(robot, settings, *o, toString(method)));
     }

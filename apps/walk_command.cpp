@@ -21,7 +21,8 @@ void addWalkCommand(CLI::App& app) {
     const BalanceMethod method = parseMethod(o->controller);
     const sim::WalkSettings settings = makeSettings(robot, *o, method);
     std::filesystem::create_directories(o->out);
-    std::cout << "legik walk: " << robot.name << ", " << toString(method) << ", " << settings.gait.cycles
+    std::cout << "legik walk: " << robot.name << ", " << toString(method) << ", " << toString(settings.control)
+              << " control, " << settings.gait.cycles
               << " cycles of " << settings.gait.period << " s, stride " << settings.gait.stride << " m\n";
     const sim::WalkMetrics m = runAndSave(robot, settings, *o, toString(method));
     sim::writeSummaryJson(o->out + "/summary.json", {m});

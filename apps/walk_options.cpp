@@ -17,6 +17,12 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--robot", o.robot, "Robot description (JSON) beside its URDF")->check(CLI::ExistingFile);
   if (with_controller)
     cmd.add_option("--controller", o.controller, "method1 | method2 | method3 | adaptive")->capture_default_str();
+  cmd.add_option("--control", o.control,
+                 "servo (the paper: q̇ into joint PD servos) | torque (the tasks at the acceleration level, "
+                 "inverse-dynamics torques to the motors)")
+      ->capture_default_str();
+  cmd.add_option("--joint-damping", o.joint_damping,
+                 "Torque mode: joint damping around the planned velocity [N m s/rad] (default: the walk's)");
   cmd.add_option("--lambda", o.lambda, "Damping λ of methods 2 and 3")->capture_default_str();
   cmd.add_option("--lambda-max", o.lambda_max, "Adaptive method 3: λ at a singular J_A")->capture_default_str();
   cmd.add_option("--epsilon", o.epsilon, "Adaptive method 3: σ_min(J_A) below which damping starts")->capture_default_str();
@@ -68,6 +74,8 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   if (!std::isfinite(o.epsilon) || o.epsilon <= 0) throw InvalidArgument("--epsilon must be finite and > 0");
   if (o.cycles < 1) throw InvalidArgument("--cycles must be at least 1, got " + std::to_string(o.cycles));
   s.controller.method = method;
+  s.control = sim::parseControlMode(o.control);
+  if (o.joint_damping) s.torque_joint_damping = *o.joint_damping;
   s.controller.lambda = o.lambda;
   s.controller.lambda_max = o.lambda_max;
   s.controller.epsilon = o.epsilon;

@@ -14,6 +14,7 @@ namespace legik::cli {
 struct WalkOptions {
   std::string robot;
   std::string controller = "method3";  // method1 | method2 | method3 | adaptive
+  std::string control = "servo";       // servo | torque
   double lambda = 0.05;
   double lambda_max = 0.05;
   double epsilon = 0.05;
@@ -22,6 +23,7 @@ struct WalkOptions {
   std::optional<double> period, stride, lift, margin;
   std::vector<std::string> pushes;          // "T,FX,FY,DURATION" each
   std::optional<double> friction;            // floor friction (default: the robot's)
+  std::optional<double> joint_damping;       // torque mode: N·m·s/rad around the planned velocity
   std::string method2_swing = "floating_base";  // floating_base | joint_columns
   std::string posture = "compensated";       // compensated | literal
   std::string out = "out";

@@ -133,6 +133,7 @@ const std::vector<SettingField>& settingFields() {
       setting("touchdown_force", &WalkSettings::touchdown_force),
       setting("touchdown_speed", &WalkSettings::touchdown_speed),
       setting("distortion_every", &WalkSettings::distortion_every),
+      setting("torque_joint_damping", &WalkSettings::torque_joint_damping),
   };
   return fields;
 }
@@ -140,6 +141,7 @@ const std::vector<SettingField>& settingFields() {
 const std::vector<MetricField>& metricFields() {
   static const std::vector<MetricField> fields = {
       LEGIK_METRIC(controller),
+      LEGIK_METRIC(control),
       LEGIK_METRIC(lambda),
       LEGIK_METRIC(duration),
       LEGIK_METRIC(distance),
@@ -157,6 +159,11 @@ const std::vector<MetricField>& metricFields() {
       LEGIK_METRIC(mean_E),
       LEGIK_METRIC(max_E),
       LEGIK_METRIC(peak_joint_qdot),
+      LEGIK_METRIC(switch_torque_jump_max),
+      LEGIK_METRIC(median_torque_change),
+      LEGIK_METRIC(switch_force_jump_max),
+      LEGIK_METRIC(peak_torque),
+      LEGIK_METRIC(infeasible_force_share),
       LEGIK_METRIC(saturated_share),
       LEGIK_METRIC(max_constraint_residual),
       LEGIK_METRIC(wall_time),
@@ -181,6 +188,8 @@ const std::vector<SampleField>& sampleFields() {
       LEGIK_SAMPLE(joint_qdot),
       LEGIK_SAMPLE(torque),
       LEGIK_SAMPLE(saturated),
+      LEGIK_SAMPLE(planned_force),
+      LEGIK_SAMPLE(forces_feasible),
       LEGIK_SAMPLE(norm_E2),
       LEGIK_SAMPLE(norm_E3),
       LEGIK_SAMPLE(sigma_min_A),

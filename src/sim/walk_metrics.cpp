@@ -37,7 +37,8 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
   double cog_sq = 0.0, lf_sq = 0.0, e_sum = 0.0;
   int lf_n = 0, e_n = 0, saturated = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
-  std::vector<double> knee_changes;
+  std::vector<double> knee_changes, torque_changes;
+  long infeasible = 0;
   // Ticks within ±2 of a contact switch (a lift-off 4→3 or a touch-down 3→4: the swing leg
   // changes) belong to that switch; the rest are "elsewhere".
   std::vector<bool> near_switch(log.size(), false);
@@ -71,6 +72,8 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
       m.lf_swing_z_max = std::max(m.lf_swing_z_max, ez);
     }
     m.peak_joint_qdot = std::max(m.peak_joint_qdot, s.joint_qdot.cwiseAbs().maxCoeff());
+    if (s.torque.size() > 0) m.peak_torque = std::max(m.peak_torque, s.torque.cwiseAbs().maxCoeff());
+    infeasible += s.forces_feasible ? 0 : 1;
     saturated += s.saturated ? 1 : 0;
     m.max_constraint_residual = std::max(m.max_constraint_residual, s.constraint_residual);
     if (i > 0) {
@@ -85,8 +88,20 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
             if (knee >= 0) jump = std::max(jump, std::abs(log[k].joint_qdot[knee] - log[k - 1].joint_qdot[knee]));
         m.switch_jumps.push_back(jump);
         m.switch_jump_max = std::max(m.switch_jump_max, jump);
+        // The same ticks' torque and (measured normal) contact-force changes.
+        for (size_t k = i; k <= std::min(log.size() - 1, i + 2); ++k) {
+          if (log[k].torque.size() == log[k - 1].torque.size() && log[k].torque.size() > 0)
+            m.switch_torque_jump_max =
+                std::max(m.switch_torque_jump_max, (log[k].torque - log[k - 1].torque).cwiseAbs().maxCoeff());
+          for (int leg = 0; leg < 4; ++leg)
+            if (log[k].stance[leg] && log[k - 1].stance[leg])
+              m.switch_force_jump_max = std::max(m.switch_force_jump_max,
+                                                 std::abs(log[k].contact_force[leg] - log[k - 1].contact_force[leg]));
+        }
       } else if (!near_switch[i]) {
         knee_changes.push_back(change);
+        if (s.torque.size() > 0 && s.torque.size() == log[i - 1].torque.size())
+          torque_changes.push_back((s.torque - log[i - 1].torque).cwiseAbs().maxCoeff());
       }
     }
     if (hasFallen(s.base_position.z(), s.base_rpy, log.front().base_position.z())) m.fell = true;
@@ -112,6 +127,8 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, const std::array<
   if (!std::isfinite(m.min_stability_margin)) m.min_stability_margin = 0.0;
   m.saturated_share = static_cast<double>(saturated) / log.size();
   m.median_knee_change = median(knee_changes);
+  m.median_torque_change = median(torque_changes);
+  m.infeasible_force_share = static_cast<double>(infeasible) / log.size();
   m.switch_jump_ratio = m.median_knee_change > 0 ? m.switch_jump_max / m.median_knee_change : 0.0;
   return m;
 }

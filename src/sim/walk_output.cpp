@@ -30,6 +30,8 @@ void writeCsv(const std::string& path, const std::vector<WalkSample>& log, const
   out << ",swing_leg,lift_off";
   for (const std::string& j : joints) out << ",qdot_" << j;
   for (const std::string& j : joints) out << ",tau_" << j;
+  for (const char* l : kLegs) out << "," << l << "_planned_fx," << l << "_planned_fy," << l << "_planned_fz";
+  out << ",forces_feasible";
   out << ",saturated,E2,E3,sigma_min_A,sigma_min_B,lambda,constraint_residual,stability_margin,base_x,base_y,base_z,roll,pitch,yaw\n";
   char buf[64];
   auto put = [&](double x) {
@@ -50,6 +52,9 @@ void writeCsv(const std::string& path, const std::vector<WalkSample>& log, const
     out << "," << s.swing_leg << "," << (s.lift_off ? 1 : 0);
     for (int j = 0; j < s.joint_qdot.size(); ++j) put(s.joint_qdot[j]);
     for (int j = 0; j < s.torque.size(); ++j) put(s.torque[j]);
+    for (int leg = 0; leg < 4; ++leg)
+      for (int k = 0; k < 3; ++k) put(s.planned_force[leg][k]);
+    out << "," << (s.forces_feasible ? 1 : 0);
     out << "," << (s.saturated ? 1 : 0);
     for (double x : {s.norm_E2, s.norm_E3, s.sigma_min_A, s.sigma_min_B, s.lambda, s.constraint_residual, s.stability_margin})
       put(x);
@@ -63,6 +68,7 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
   nlohmann::json j = nlohmann::json::array();
   for (const WalkMetrics& m : runs) {
     j.push_back({{"controller", m.controller},
+                 {"control", m.control},
                  {"lambda", m.lambda},
                  {"duration_s", m.duration},
                  {"distance_m", m.distance},
@@ -80,6 +86,11 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"mean_E_fro", m.mean_E},
                  {"max_E_fro", m.max_E},
                  {"peak_joint_qdot_rad_s", m.peak_joint_qdot},
+                 {"switch_torque_jump_max_nm", m.switch_torque_jump_max},
+                 {"median_torque_change_nm", m.median_torque_change},
+                 {"switch_force_jump_max_n", m.switch_force_jump_max},
+                 {"peak_torque_nm", m.peak_torque},
+                 {"infeasible_force_share", m.infeasible_force_share},
                  {"saturated_tick_share", m.saturated_share},
                  {"max_constraint_residual", m.max_constraint_residual},
                  {"stance_slip_max", m.stance_slip_max},
@@ -110,6 +121,7 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
     return std::string(buf);
   };
   const std::vector<Row> rows = {
+      {"control", [](const WalkMetrics& m) { return m.control; }},
       {"lambda", [&](const WalkMetrics& m) { return fixed(m.lambda, 3); }},
       {"walked [m] / planned", [&](const WalkMetrics& m) { return fixed(m.distance, 3) + " / " + fixed(m.planned_distance, 2); }},
       {"fell", [](const WalkMetrics& m) { return m.fell ? m.end : std::string("no"); }},
@@ -121,7 +133,12 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
       {"  jump / median", [&](const WalkMetrics& m) { return fixed(m.switch_jump_ratio, 1) + "x"; }},
       {"||E||_F mean / max (swings)", [&](const WalkMetrics& m) { return fixed(m.mean_E, 3) + " / " + fixed(m.max_E, 3); }},
       {"peak |qdot_r| [rad/s]", [&](const WalkMetrics& m) { return fixed(m.peak_joint_qdot, 2); }},
+      {"peak |tau| [Nm]", [&](const WalkMetrics& m) { return fixed(m.peak_torque, 3); }},
       {"saturated ticks [%]", [&](const WalkMetrics& m) { return fixed(100 * m.saturated_share, 2); }},
+      {"4->3 torque jump max [Nm]", [&](const WalkMetrics& m) { return fixed(m.switch_torque_jump_max, 3); }},
+      {"  median change elsewhere [Nm]", [&](const WalkMetrics& m) { return fixed(m.median_torque_change, 4); }},
+      {"4->3 contact force jump max [N]", [&](const WalkMetrics& m) { return fixed(m.switch_force_jump_max, 2); }},
+      {"infeasible planned forces [%]", [&](const WalkMetrics& m) { return fixed(100 * m.infeasible_force_share, 2); }},
       {"stance foot slip max [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.stance_slip_max, 2); }},
       {"stance ticks unloaded [%]", [&](const WalkMetrics& m) { return fixed(100 * m.stance_contact_lost, 2); }},
       {"final stance / height error [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.final_stance_error, 1) + " / " + fixed(1e3 * m.final_height_error, 1); }},

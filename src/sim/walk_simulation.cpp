@@ -33,6 +33,14 @@ void requireFinitePositive(double x, const char* what) {
 
 }  // namespace
 
+const char* toString(ControlMode mode) { return mode == ControlMode::Servo ? "servo" : "torque"; }
+
+ControlMode parseControlMode(const std::string& name) {
+  if (name == "servo") return ControlMode::Servo;
+  if (name == "torque") return ControlMode::Torque;
+  throw InvalidArgument("unknown control mode '" + name + "' (choose servo or torque)");
+}
+
 WalkSettings WalkSettings::forRobot(const RobotDescription& robot) {
   WalkSettings s;
   s.gait.period = robot.gait.period;
@@ -56,6 +64,13 @@ void WalkSettings::validate() const {
     throw InvalidArgument("walk: the control period must be a whole number of physics steps");
   for (double g : {gains.cog_xy, gains.swing, gains.cog_height, gains.orientation})
     if (!std::isfinite(g) || g < 0) throw InvalidArgument("walk: task gains must be finite and >= 0");
+  for (const FeedbackGains& g : {torque_gains.cog_xy, torque_gains.swing, torque_gains.cog_height, torque_gains.orientation})
+    if (!std::isfinite(g.kp) || g.kp < 0 || !std::isfinite(g.kd) || g.kd < 0)
+      throw InvalidArgument("walk: torque-mode gains must be finite and >= 0");
+  if (!std::isfinite(torque_gains.stance_damping) || torque_gains.stance_damping < 0)
+    throw InvalidArgument("walk: stance damping must be finite and >= 0");
+  if (!std::isfinite(torque_joint_damping) || torque_joint_damping < 0)
+    throw InvalidArgument("walk: torque joint damping must be finite and >= 0, got " + std::to_string(torque_joint_damping));
   for (const Push& push : pushes) {
     if (!std::isfinite(push.start) || push.start < 0 || !push.force.allFinite() || !std::isfinite(push.duration) ||
         push.duration <= 0)
@@ -79,7 +94,19 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   scene.timestep = settings_.physics_dt;
   scene.floor_friction = settings_.floor_friction;
   mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
-  controller_ = std::make_unique<QuadrupedController>(model_, feet_, settings_.controller, settings_.gains);
+  if (settings_.control == ControlMode::Servo) {
+    velocity_controller_ = std::make_unique<QuadrupedController>(model_, feet_, settings_.controller, settings_.gains);
+    controller_ = velocity_controller_.get();
+  } else {
+    TorqueControlSettings torque;
+    torque.controller = settings_.controller;
+    torque.gains = settings_.torque_gains;
+    torque.friction = settings_.floor_friction >= 0 ? settings_.floor_friction : robot_.friction;
+    torque.joint_armature = robot_.servo.armature;  // the scene's rotor inertia (generateMjcf)
+    torque.torque_limits = robot_.torqueLimits(model_);
+    torque_controller_ = std::make_unique<QuadrupedTorqueController>(model_, feet_, torque);
+    controller_ = &torque_controller_->tasks();
+  }
   checkReach();
   substeps_ = static_cast<int>(std::lround(1.0 / (settings_.control_rate * settings_.physics_dt)));
   q_ = Configuration::neutral(model_);
@@ -129,6 +156,22 @@ void WalkSimulation::servo(const Eigen::VectorXd& q_desired, const Eigen::Vector
   mujoco_->readConfiguration(q_);
   mujoco_->readVelocity(v_);
   torque_ = robot_.servo.kp * (q_desired - q_.joints) + robot_.servo.kd * (qdot_desired - v_.head(n));
+  send(sample);
+}
+
+void WalkSimulation::driveTorques(const ContactTorques& solution, WalkSample& sample) {
+  const int n = model_.jointCount();
+  const double dt = 1.0 / settings_.control_rate;
+  // τ from the inverse dynamics, plus a damping of the joints' deviation from the velocity the
+  // previous solve planned for now (q̇ + a dt then): it acts only on what the model missed.
+  torque_ = solution.tau;
+  if (ticks_since_torque_start_++ > 0) torque_ += settings_.torque_joint_damping * (qdot_desired_ - v_.head(n));
+  qdot_desired_ = v_.head(n) + dt * torque_controller_->acceleration().head(n);
+  send(&sample);
+}
+
+void WalkSimulation::send(WalkSample* sample) {
+  const int n = model_.jointCount();
   bool saturated = false;
   for (int j = 0; j < n; ++j) {
     if (std::abs(torque_[j]) >= torque_limit_[j]) saturated = true;
@@ -186,7 +229,12 @@ bool WalkSimulation::tick() {
   const double dt = 1.0 / settings_.control_rate;
 
   mujoco_->readConfiguration(q_);
-  controller_->setConfiguration(q_);
+  if (torque_controller_) {
+    mujoco_->readVelocity(v_);
+    torque_controller_->setState(q_, v_);  // kinematics, drifts, M, h
+  } else {
+    controller_->setConfiguration(q_);
+  }
   FootPositions feet;
   for (int leg = 0; leg < 4; ++leg) feet[leg] = controller_->footPosition(leg);
   gait_->update(t_, feet);
@@ -227,20 +275,32 @@ bool WalkSimulation::tick() {
     const double duration = phase.end - phase.start;
     refs.swing.position += (1.0 - blend.value) * swing_offset_;
     refs.swing.velocity -= (blend.first / duration) * swing_offset_;
+    refs.swing.acceleration -= (blend.second / (duration * duration)) * swing_offset_;
   }
   previous_swing_ = phase.kind == PhaseKind::Swing ? phase.swing_leg : -1;
 
   const bool distortion = settings_.distortion_every > 0 && ticks_++ % settings_.distortion_every == 0;
   controller_->setComputeDistortion(distortion);
-  const BalanceResult& result = controller_->solve(refs);
-  q_desired_ += dt * result.joint_qdot;
-  qdot_desired_ = result.joint_qdot;
-
   log_.emplace_back();
   WalkSample& s = log_.back();
   s.lift_off = lift_off;
-  record(refs, result, s);
-  servo(q_desired_, qdot_desired_, &s);
+  if (torque_controller_) {
+    const ContactTorques& solution = torque_controller_->solve(refs);
+    record(refs, controller_->result(), s);
+    s.joint_qdot = v_.head(model_.jointCount());  // measured: the command is τ
+    for (int leg = 0, k = 0; leg < 4; ++leg) {
+      s.planned_force[leg].setZero();
+      if (refs.stance[leg] && leg != refs.swing_leg) s.planned_force[leg] = solution.forces.segment<3>(3 * k++);
+    }
+    s.forces_feasible = solution.all_pushing && solution.all_in_cone;
+    driveTorques(solution, s);
+  } else {
+    const BalanceResult& result = controller_->solve(refs);
+    q_desired_ += dt * result.joint_qdot;
+    qdot_desired_ = result.joint_qdot;
+    record(refs, result, s);
+    servo(q_desired_, qdot_desired_, &s);
+  }
   t_ += dt;
   return true;
 }
@@ -290,6 +350,7 @@ WalkMetrics WalkSimulation::run() {
   metrics.gait_rejected_measurements = degraded.rejected_measurements;
   metrics.gait_smallest_margin = degraded.smallest_margin;
   metrics.controller = toString(settings_.controller.method);
+  metrics.control = toString(settings_.control);
   metrics.lambda = method == 1 ? 0.0 : settings_.controller.lambda;
   metrics.fell = fallen() || metrics.fell;
   if (metrics.fell) {

@@ -14,6 +14,13 @@ legik_cli_error(zero_period "period must be finite and > 0" walk --period 0 --ou
 legik_cli_error(huge_margin "impossible gait" walk --margin 0.2 --out ${_out})
 legik_cli_error(missing_robot "robot" walk --robot /nonexistent.json --out ${_out})
 legik_cli_error(unknown_option "--bogus" walk --bogus)
+legik_cli_error(unknown_control "unknown control mode 'bogus'" walk --control bogus --out ${_out})
+legik_cli_error(negative_joint_damping "torque joint damping must be finite and >= 0" walk --control torque --joint-damping -1 --out ${_out})
+# Torque mode runs end to end (a table, the CSV); it does not yet finish the cycle standing
+# (README, Torque control), so the command's exit is a fall, reported in one line.
+add_test(NAME cli.walk_torque
+         COMMAND sh -c "'$<TARGET_FILE:legik>' walk --control torque --cycles 1 --no-figures --no-physics-floor --out '${_out}/torque'; test -s '${_out}/torque/method3.csv'")
+set_tests_properties(cli.walk_torque PROPERTIES PASS_REGULAR_EXPRESSION "torque control.*planned contact|infeasible planned forces" TIMEOUT 600)
 add_test(NAME cli.kinematics_demo COMMAND $<TARGET_FILE:legik> kinematics)
 set_tests_properties(cli.kinematics_demo PROPERTIES PASS_REGULAR_EXPRESSION "COG")
 

@@ -20,7 +20,10 @@ SUMMARY_KEYS = {
     "switch_knee_jump_max_rad_s": "switch_jump_max", "median_knee_change_rad_s": "median_knee_change",
     "switch_jump_ratio": "switch_jump_ratio", "mean_E_fro": "mean_E", "max_E_fro": "max_E",
     "peak_joint_qdot_rad_s": "peak_joint_qdot", "saturated_tick_share": "saturated_share",
-    "max_constraint_residual": "max_constraint_residual",
+    "max_constraint_residual": "max_constraint_residual", "control": "control",
+    "switch_torque_jump_max_nm": "switch_torque_jump_max", "median_torque_change_nm": "median_torque_change",
+    "switch_force_jump_max_n": "switch_force_jump_max", "peak_torque_nm": "peak_torque",
+    "infeasible_force_share": "infeasible_force_share",
 }
 TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
 

@@ -17,9 +17,13 @@ struct WalkSample {
   std::array<double, 4> contact_force{};            // N, normal force from the floor
   int swing_leg = -1;
   bool lift_off = false;                            // a 4→3 switch happened on this tick
-  Eigen::VectorXd joint_qdot;                       // q̇_r commanded (n)
+  Eigen::VectorXd joint_qdot;                       // q̇_r commanded (n); torque mode: measured
   Eigen::VectorXd torque;                           // τ sent (n)
   bool saturated = false;                           // some |τ| hit its limit
+  // Torque mode: the contact forces the inverse dynamics planned (world, N; 0 off stance), and
+  // whether every one pushed and lay in the friction cone (servo mode: none planned, true).
+  std::array<Eigen::Vector3d, 4> planned_force{};
+  bool forces_feasible = true;
   double norm_E2 = 0.0, norm_E3 = 0.0;              // ‖E_2‖_F, ‖E_3‖_F (swing ticks)
   double sigma_min_A = 0.0, sigma_min_B = 0.0, lambda = 0.0;
   double constraint_residual = 0.0;
@@ -29,6 +33,7 @@ struct WalkSample {
 
 struct WalkMetrics {
   std::string controller;
+  std::string control = "servo";                  // servo | torque
   double lambda = 0.0;
   double duration = 0.0;           // s of gait simulated
   double distance = 0.0;           // m, base x travelled
@@ -44,6 +49,15 @@ struct WalkMetrics {
   double switch_jump_ratio = 0.0;                   // switch_jump_max / median_knee_change (secondary)
   double mean_E = 0.0, max_E = 0.0;                 // ‖E‖_F of the method (E_2 for 2, E_3 for 3, 0 for 1)
   double peak_joint_qdot = 0.0;                     // rad/s
+  // Torques and contact forces at the 4→3 switches, as the knee jump above: the largest
+  // tick-to-tick change over the switch's ticks, of any joint's τ (N·m) and of any measured
+  // normal force of a foot in stance on both ticks (N); and the median τ change elsewhere.
+  double switch_torque_jump_max = 0.0;              // N·m
+  double median_torque_change = 0.0;                // N·m
+  double switch_force_jump_max = 0.0;               // N
+  double peak_torque = 0.0;                         // N·m, max |τ| sent
+  double infeasible_force_share = 0.0;              // torque mode: ticks with a pulling or
+                                                    // out-of-cone planned contact force
   double saturated_share = 0.0;                     // of ticks
   double max_constraint_residual = 0.0;             // ‖J_stance q̇‖ of the command: 0 by construction
   // What "the stance feet held" means in the simulation: the largest horizontal displacement of

@@ -1,8 +1,14 @@
-// LittleDog (or any described quadruped) walking in MuJoCo: the crawl gait gives references,
-// the QuadrupedController turns them into q̇_r at the control rate (500 Hz), q̇_r is integrated
-// into desired joint positions, and joint PD servos τ = K(q_d − q) + B(q̇_d − q̇), clamped to
-// the torque limits, drive the motors while MuJoCo steps the physics (1 ms). Contact switches
-// follow the gait, a touch-down being confirmed by the foot's contact force. Deterministic.
+// LittleDog (or any described quadruped) walking in MuJoCo: the crawl gait gives references
+// and, at the control rate (500 Hz), one of two control modes turns them into motor torques
+// while MuJoCo steps the physics (1 ms):
+//  - Servo (the paper's setup): the QuadrupedController gives q̇_r, integrated into desired
+//    joint positions, and joint PD servos τ = K(q_d − q) + B(q̇_d − q̇) drive the motors.
+//  - Torque: the QuadrupedTorqueController solves the same tasks at the acceleration level from
+//    the measured state (q, v) and gives τ by contact-consistent inverse dynamics; τ (plus an
+//    optional joint damping around the planned velocity) drives the motors directly.
+// Torques are clamped to the limits. Contact switches follow the gait, a touch-down being
+// confirmed by the foot's contact force. The settling before the gait uses the servos in both
+// modes (the standing posture is a joint-space target). Deterministic.
 #pragma once
 
 #include <memory>
@@ -10,6 +16,7 @@
 
 #include "legik/locomotion/crawl_gait.hpp"
 #include "legik/locomotion/quadruped_controller.hpp"
+#include "legik/locomotion/quadruped_torque_controller.hpp"
 #include "legik/sim/mjcf.hpp"
 #include "legik/sim/mujoco_robot.hpp"
 #include "legik/sim/walk_log.hpp"
@@ -25,9 +32,19 @@ struct Push {
   double duration = 0.1;
 };
 
+enum class ControlMode { Servo, Torque };
+
+const char* toString(ControlMode mode);
+// "servo" | "torque"; InvalidArgument naming the text otherwise.
+ControlMode parseControlMode(const std::string& name);
+
 struct WalkSettings {
   BalanceConfig controller;        // method and λ
-  TaskGains gains;
+  ControlMode control = ControlMode::Servo;
+  TaskGains gains;                 // servo mode: law (24)
+  AccelerationGains torque_gains;  // torque mode: the PD law at the acceleration level
+  // Torque mode: τ += D (q̇_planned − q̇) per joint, q̇_planned = q̇ + a dt (N·m·s/rad; 0: none).
+  double torque_joint_damping = 0.0;
   GaitParameters gait;             // from the description's defaults unless changed
   double physics_dt = 0.001;       // s
   double control_rate = 500.0;     // Hz; a multiple of the physics rate's divisor
@@ -72,6 +89,10 @@ class WalkSimulation {
 
  private:
   void servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample);
+  // Torque mode: the inverse-dynamics torques (plus the joint damping) of the solve just made.
+  void driveTorques(const ContactTorques& solution, WalkSample& sample);
+  // torque_ clamped into the limits to the motors, the pushes, the physics substeps.
+  void send(WalkSample* sample);
   void record(const QuadrupedReferences& refs, const BalanceResult& result, WalkSample& s);
   bool fallen() const;
   void applyPushes(bool walking);
@@ -82,7 +103,9 @@ class WalkSimulation {
   Model model_;
   std::array<int, 4> feet_{}, knees_{};
   std::unique_ptr<MujocoRobot> mujoco_;
-  std::unique_ptr<QuadrupedController> controller_;
+  std::unique_ptr<QuadrupedController> velocity_controller_;       // servo mode
+  std::unique_ptr<QuadrupedTorqueController> torque_controller_;  // torque mode
+  QuadrupedController* controller_ = nullptr;  // the tasks of either: kinematics, feet, COG
   std::unique_ptr<CrawlGait> gait_;
   Configuration q_;
   Eigen::VectorXd v_, q_desired_, qdot_desired_, torque_, torque_limit_, forces_;
@@ -94,6 +117,7 @@ class WalkSimulation {
   double late_since_ = 0.0;
   int previous_swing_ = -1;
   long ticks_ = 0;
+  long ticks_since_torque_start_ = 0;
   Eigen::Vector3d swing_offset_ = Eigen::Vector3d::Zero();  // measured − planned at lift-off
   std::vector<WalkSample> log_;
   std::vector<Eigen::VectorXd> torques_;  // per control tick, for the replay
