@@ -23,7 +23,11 @@ SUMMARY_KEYS = {
     "max_constraint_residual": "max_constraint_residual", "control": "control",
     "switch_torque_jump_max_nm": "switch_torque_jump_max", "median_torque_change_nm": "median_torque_change",
     "switch_force_jump_max_n": "switch_force_jump_max", "peak_torque_nm": "peak_torque",
-    "infeasible_force_share": "infeasible_force_share",
+    "infeasible_force_share": "infeasible_force_share", "stance_slip_max": "stance_slip_max",
+    "stance_contact_lost": "stance_contact_lost", "final_stance_error": "final_stance_error",
+    "final_height_error": "final_height_error", "gait_reduced_margins": "gait_reduced_margins",
+    "gait_rejected_measurements": "gait_rejected_measurements", "gait_smallest_margin_m": "gait_smallest_margin",
+    "end": "end",
 }
 TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
 
