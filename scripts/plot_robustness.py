@@ -19,7 +19,7 @@ def main(out):
         for p in run["pushes"]:
             if p["phase"] not in phases:
                 phases.append(p["phase"])
-    fig, axes = plt.subplots(1, len(phases), subplot_kw={"projection": "polar"}, figsize=(5 * len(phases), 5))
+    fig, axes = plt.subplots(1, len(phases), subplot_kw={"projection": "polar"}, figsize=(5.5 * len(phases), 6))
     if len(phases) == 1:
         axes = [axes]
     for ax, phase in zip(axes, phases):
@@ -32,7 +32,7 @@ def main(out):
             ax.plot(angles, forces, marker="o", label=run["controller"])
         goal = [20.0] * 73
         ax.plot([math.radians(5 * k) for k in range(73)], goal, "k--", linewidth=0.8, label="goal 20 N")
-        ax.set_title(f"largest survivable push [N], {phase.replace('_', ' ')}\n(0° = forward, 90° = left)")
+        ax.set_title(f"largest survivable push [N], {phase.replace('_', ' ')}\n(0° = forward, 90° = left)", pad=18)
         ax.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
     fig.savefig(f"{out}/robustness.png", dpi=110)
