@@ -25,12 +25,7 @@ std::string str(double x) {
   return s;
 }
 
-// "field 'kp' 1e+300 N·m/rad is beyond the 1e+13 N·m/rad any robot has" (physical_bounds.hpp).
-std::string beyond(const std::string& what, double value, double bound, const char* unit) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.0e", bound);
-  return what + " " + str(value) + " " + unit + " is beyond the " + b + " " + unit + " any robot has";
-}
+using bounds::beyond;
 
 struct Reader {
   const std::string& source;

@@ -4,6 +4,8 @@
 // The bounds are deliberately loose: they refuse nonsense, not unusual robots.
 #pragma once
 
+#include <string>
+
 namespace legik::bounds {
 
 // m: any offset (joint origin, link COM, frame or foot offset, prismatic travel). A robot
@@ -42,5 +44,8 @@ inline constexpr double max_friction = 10.0;
 
 // s: a gait cycle longer than a day is not walking (and its log would not fit in memory).
 inline constexpr double max_gait_period = 86400.0;
+
+// The one wording of a violated bound: "<what> 1e+308 m is beyond the 1e+03 m any robot has".
+std::string beyond(const std::string& what, double value, double bound, const char* unit);
 
 }  // namespace legik::bounds

@@ -27,12 +27,7 @@ std::string number(double x) {
   return s;
 }
 
-// "<what> 1e+308 m is beyond the 1e+03 m any robot has" (legik/model/physical_bounds.hpp).
-std::string beyond(const std::string& what, double value, double bound, const char* unit) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.0e", bound);
-  return what + " " + number(value) + " " + unit + " is beyond the " + b + " " + unit + " any robot has";
-}
+using bounds::beyond;
 
 // A length that does not overflow for components near 1e308 (Eigen's norm() squares them).
 template <typename Derived>
