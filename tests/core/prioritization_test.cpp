@@ -1,6 +1,7 @@
 // Tests of tasks, the task stack and the three resolvers (SPEC §4): theorem (15), behaviour at
 // conflicting tasks, the feedback law (24), no allocation.
 #include "legik/ik/prioritization.hpp"
+#include "legik/ik/reference_method3.hpp"
 
 #include <gtest/gtest.h>
 
@@ -131,6 +132,37 @@ TEST(PriorityResolver, SingularityRobustMeetsTheTopTaskExactlyInConflict) {
     VectorXd qdot(15);
     resolver.solveSingularityRobust(stack, qdot);
     EXPECT_LT((stack.task(0).jacobian() * qdot - stack.task(0).velocity()).norm(), 1e-9);
+  }
+}
+
+TEST(PriorityResolver, SingularityRobustEqualsItsLiteralFormulaAtEveryLevel) {
+  // (16) extended to N levels: q̇ = Σ_i N̂_{i−1} J_i# ẋ_i, N̂_{i−1} = I − Ĵ_{i−1}# Ĵ_{i−1}; the
+  // stack truncated after level L must give the literal sum of its first L terms, so every
+  // lower level is checked, not only the top one.
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 10; ++trial) {
+    TaskStack stack(15, 3, 3, 6);
+    std::vector<int> ids;
+    for (int level = 0; level < 3; ++level) {
+      ids.push_back(stack.addTask("t", level, 4));
+      randomize(rng, stack, ids.back());
+    }
+    Eigen::MatrixXd Jhat(0, 15);
+    VectorXd literal = VectorXd::Zero(15);
+    for (int level = 0; level < 3; ++level) {
+      const Task& t = stack.task(ids[level]);
+      const Eigen::MatrixXd N = Jhat.rows() ? reference::nullSpaceProjector(Jhat) : Eigen::MatrixXd::Identity(15, 15);
+      literal += N * reference::pseudoInverse(t.jacobian()) * t.velocity();
+      Eigen::MatrixXd next(Jhat.rows() + t.jacobian().rows(), 15);
+      next << Jhat, t.jacobian();
+      Jhat = next;
+      for (int lower = level + 1; lower < 3; ++lower) stack.setEnabled(ids[lower], false);
+      for (int higher = 0; higher <= level; ++higher) stack.setEnabled(ids[higher], true);
+      PriorityResolver resolver(stack);
+      VectorXd qdot(15);
+      resolver.solveSingularityRobust(stack, qdot);
+      EXPECT_LT((qdot - literal).norm(), 1e-9 * std::max(1.0, literal.norm())) << "levels 0.." << level;
+    }
   }
 }
 
