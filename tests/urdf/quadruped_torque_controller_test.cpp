@@ -16,27 +16,12 @@
 #include "legik/model/kinematics.hpp"
 #include "legik/urdf/robot_description.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/littledog_fixture.hpp"
 
 namespace legik {
 namespace {
 
-struct LittleDog {
-  RobotDescription robot = RobotDescription::load(std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json");
-  Model model = robot.buildModel();
-  std::array<int, 4> feet{};
-  LittleDog() {
-    const std::vector<int> f = robot.footFrames(model);
-    for (int leg = 0; leg < 4; ++leg) feet[leg] = f[leg];
-  }
-  Configuration configuration(std::mt19937& rng) const {
-    std::uniform_real_distribution<double> u(-1, 1);
-    Configuration q = Configuration::neutral(model);
-    q.joints = robot.stanceJoints(model);
-    for (int j = 0; j < model.jointCount(); ++j) q.joints[j] += 0.15 * u(rng);
-    q.base_position = Eigen::Vector3d(0.02 * u(rng), 0.02 * u(rng), 0.14);
-    q.base_orientation = Eigen::AngleAxisd(0.1 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized());
-    return q;
-  }
+struct LittleDog : testing::LittleDogFixture {
   // A measured velocity of a walking robot: joints ~0.5 rad/s, base ~5 cm/s and ~0.3 rad/s.
   Eigen::VectorXd velocity(std::mt19937& rng) const {
     std::uniform_real_distribution<double> u(-1, 1);
