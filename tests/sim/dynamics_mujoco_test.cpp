@@ -34,6 +34,7 @@
 #include "legik/sim/mjcf.hpp"
 #include "legik/sim/mujoco_robot.hpp"
 #include "support/kinematics_checks.hpp"
+#include "support/read_file.hpp"
 
 namespace legik::sim {
 namespace {
@@ -41,12 +42,7 @@ namespace {
 constexpr double kRelTol = 1e-12;
 const std::string kRobots = std::string(LEGIK_SOURCE_DIR) + "/robots/";
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::readFile;
 
 Eigen::VectorXd randomVector(int size, std::mt19937& rng, double scale) {
   std::uniform_real_distribution<double> u(-scale, scale);

@@ -9,6 +9,7 @@
 #include "legik/sim/mjcf.hpp"
 #include "legik/sim/mujoco_robot.hpp"
 #include "support/kinematics_checks.hpp"
+#include "support/read_file.hpp"
 
 namespace legik::sim {
 namespace {
@@ -16,12 +17,7 @@ namespace {
 constexpr double kTol = 1e-9;
 const std::string kRobots = std::string(LEGIK_SOURCE_DIR) + "/robots/";
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::readFile;
 
 struct Case {
   std::string description;
