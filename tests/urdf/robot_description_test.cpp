@@ -24,7 +24,9 @@ nlohmann::json littleDog() {
 // `call` to throw a one-line ModelError naming the file and containing `words`.
 template <typename Call>
 void expectError(const std::string& text, const std::string& words, Call call) {
-  const std::string path = (std::filesystem::temp_directory_path() / "legik_bad.robot.json").string();
+  // One file per test: ctest runs the tests of this program in parallel processes.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string path = (std::filesystem::temp_directory_path() / ("legik_bad_" + test + ".robot.json")).string();
   std::ofstream(path) << text;
   try {
     call(path);
