@@ -49,7 +49,7 @@ std::string drakeDog(const std::string& extra = "") {
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("legik_drake_" + name);
+  const auto path = std::filesystem::temp_directory_path() / ("legik_drake_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name);
   std::ofstream(path) << text;
   return path.string();
 }

@@ -16,7 +16,7 @@ const std::string kLittleDog = std::string(LEGIK_SOURCE_DIR) + "/robots/littledo
 const std::string kHexapod = std::string(LEGIK_SOURCE_DIR) + "/robots/testbots/hexapod.urdf";
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("legik_test_" + name + ".urdf");
+  const auto path = std::filesystem::temp_directory_path() / ("legik_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name + ".urdf");
   std::ofstream(path) << text;
   return path.string();
 }
