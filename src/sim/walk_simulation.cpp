@@ -4,12 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "legik/error.hpp"
 #include "legik/model/kinematics.hpp"
 #include "legik/locomotion/support_polygon.hpp"
+#include "legik/sim/leg_reach.hpp"
 
 namespace legik::sim {
 
@@ -138,7 +138,7 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     torque_controller_ = std::make_unique<QuadrupedTorqueController>(model_, feet_, torque);
     controller_ = &torque_controller_->tasks();
   }
-  checkReach();
+  requireSwingWithinReach(robot_, model_, settings_.gait);  // the CLI checks the same, earlier
   substeps_ = static_cast<int>(std::lround(1.0 / (settings_.control_rate * settings_.physics_dt)));
   q_ = Configuration::neutral(model_);
   const int n = model_.jointCount();
@@ -151,36 +151,6 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
 }
 
 WalkSimulation::~WalkSimulation() = default;
-
-void WalkSimulation::checkReach() const {
-  // In the body frame a crawl moves each foot about ±3/4 stride around its stance position
-  // (half a stride of body advance plus the COG sway). Refuse a stride that takes a foot out
-  // of its leg's reach: the sum of the leg's segment lengths from its first joint.
-  Configuration q = Configuration::neutral(model_);
-  q.joints = robot_.stanceJoints(model_);
-  controller_->setConfiguration(q);
-  const Data& data = controller_->data();
-  int worst_leg = -1;
-  double worst_distance = 0.0, worst_reach = 0.0;
-  const Eigen::Vector3d step = 0.75 * settings_.gait.stride * Eigen::Vector3d::UnitX();
-  for (int leg = 0; leg < 4 && worst_leg < 0; ++leg) {
-    const Frame& foot = model_.frame(feet_[leg]);
-    double reach = foot.translation.norm();
-    int hip = foot.body;
-    for (; model_.body(hip).parent > 0; hip = model_.body(hip).parent) reach += model_.body(hip).origin_translation.norm();
-    const Eigen::Vector3d rel = data.frame_position[feet_[leg]] - data.body_position[hip];
-    const double d = std::max((rel + step).norm(), (rel - step).norm());
-    if (d > reach) {
-      worst_leg = leg;
-      worst_distance = d;
-      worst_reach = reach;
-    }
-  }
-  if (worst_leg >= 0)
-    throw InvalidArgument("impossible gait: a stride of " + std::to_string(settings_.gait.stride) + " m takes leg '" +
-                          robot_.legs[worst_leg].name + "' to " + std::to_string(worst_distance) +
-                          " m from its hip, beyond its reach of " + std::to_string(worst_reach) + " m");
-}
 
 void WalkSimulation::servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample) {
   const int n = model_.jointCount();

@@ -96,7 +96,6 @@ class WalkSimulation {
   void record(const QuadrupedReferences& refs, const BalanceResult& result, WalkSample& s);
   bool fallen() const;
   void applyPushes(bool walking);
-  void checkReach() const;
 
   RobotDescription robot_;
   WalkSettings settings_;
