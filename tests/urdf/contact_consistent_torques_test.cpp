@@ -229,6 +229,65 @@ TEST(ContactConsistentTorques, SaturationIsReportedAndClamped) {
   EXPECT_EQ(r.tau, tau);  // the consistent torques stay unclamped
 }
 
+// The distributed forces (solveDistributed) on LittleDog: the same equation of motion, recomputed
+// here from the inputs, to 1e-9 (‖M a + h‖ ~ 30; the 6 × 6 Cholesky of A W⁻¹ Aᵀ, condition
+// ≲ 1e4 for these lever arms, leaves ~1e-12); pushing forces whenever clamping was not needed.
+TEST(ContactConsistentTorques, DistributedForcesSatisfyTheEquationOfMotion) {
+  const LittleDog& d = dog();
+  ContactConsistentTorques solver(d.n, 4);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> share(0.0, 1.0);
+  for (int trial = 0; trial < 21; ++trial) {
+    const std::vector<int>& legs = kStances[trial % kStances.size()];
+    const Configuration q = d.configuration(rng);
+    const Eigen::VectorXd v = randomVector(d.nv, rng, 0.5);
+    const Dynamics dyn(d, q, v, legs);
+    const Eigen::VectorXd a = contactConsistent(dyn, randomVector(d.nv, rng, 2.0));
+    Eigen::VectorXd shares(legs.size());
+    for (int i = 0; i < shares.size(); ++i) shares[i] = 0.2 + 0.8 * share(rng);
+    const ContactTorques& r = solver.solveDistributed(dyn.M, dyn.h, dyn.Jc, a, shares);
+    EXPECT_EQ(r.contact_count, static_cast<int>(legs.size()));
+    const Eigen::VectorXd f = r.forces.head(3 * legs.size());
+    Eigen::VectorXd eom = dyn.M * a + dyn.h - dyn.Jc.transpose() * f;
+    eom.head(d.n) -= r.tau;
+    if (solver.distribution().clampedCount() == 0) {
+      EXPECT_EQ(r.status, SolveStatus::Ok);
+      EXPECT_LT(eom.norm(), 1e-9) << "contacts " << legs.size();
+    }
+    // τ is exact on the joint rows in every case: only the base rows can be left over.
+    EXPECT_LT(eom.head(d.n).norm(), 1e-9);
+    for (int i = 0; i < r.contact_count; ++i) EXPECT_GE(r.contacts[i].normal, 0.0) << "trial " << trial;
+    EXPECT_NEAR(r.residual, eom.norm(), 1e-12);
+  }
+}
+
+// Standing on four feet with the hind-right's share 0 (its lift-off): it carries nothing, the
+// others carry the weight pushing and inside the cone, and the result equals the minimum-norm
+// torques' EOM (both exact: the same a, different f).
+TEST(ContactConsistentTorques, AZeroShareUnloadsAFootBeforeItsLiftOff) {
+  const LittleDog& d = dog();
+  ContactConsistentTorques solver(d.n, 4);
+  solver.setFriction(d.robot.friction);
+  Configuration q = Configuration::neutral(d.model);
+  q.joints = d.robot.stanceJoints(d.model);
+  q.base_position = Eigen::Vector3d(0, 0, 0.146);
+  Data data(d.model);
+  forwardKinematics(d.model, data, q);
+  // Shift the base so the COG sits at the centroid of feet 0, 1, 2.
+  const Eigen::Vector3d centroid = (data.frame_position[d.feet[0]] + data.frame_position[d.feet[1]] +
+                                    data.frame_position[d.feet[2]]) / 3.0;
+  centerOfGravity(d.model, data);
+  q.base_position.head<2>() += centroid.head<2>() - data.cog.head<2>();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d.nv);
+  const Dynamics dyn(d, q, zero, {0, 1, 2, 3});
+  const ContactTorques& r = solver.solveDistributed(dyn.M, dyn.h, dyn.Jc, zero, Eigen::Vector4d(1, 1, 1, 0));
+  EXPECT_EQ(r.forces.segment<3>(9).norm(), 0.0);
+  EXPECT_TRUE(r.all_pushing && r.all_in_cone);
+  EXPECT_LT(r.residual, 1e-9);
+  const double weight = d.model.totalMass() * 9.81;
+  EXPECT_NEAR(r.forces[2] + r.forces[5] + r.forces[8], weight, 1e-9 * weight);
+}
+
 TEST(ContactConsistentTorques, AllocatesNothingAcrossContactChanges) {
   const LittleDog& d = dog();
   ContactConsistentTorques solver(d.n, 4);
@@ -243,6 +302,7 @@ TEST(ContactConsistentTorques, AllocatesNothingAcrossContactChanges) {
     const Dynamics& dyn = i % 2 ? three : four;
     sum += solver.solve(dyn.M, dyn.h, dyn.Jc, a).residual;
     sum += solver.solve(dyn.M, dyn.h, dyn.Jc.topRows(6), a).residual;  // and two contacts
+    sum += solver.solveDistributed(dyn.M, dyn.h, dyn.Jc, a, Eigen::Vector4d(1, 0.5, 0, 1)).residual;
   }
   EXPECT_EQ(scope.count(), 0u);
   EXPECT_TRUE(std::isfinite(sum));

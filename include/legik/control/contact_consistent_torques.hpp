@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "legik/control/contact_force_distribution.hpp"
 #include "legik/ik/pseudo_inverse.hpp"
 
 namespace legik {
@@ -27,7 +28,7 @@ namespace legik {
 struct ContactForceCheck {
   double normal = 0.0;      // f_z
   double tangential = 0.0;  // ‖f_xy‖
-  bool pushing = false;     // f_z > 0
+  bool pushing = false;     // f_z ≥ 0 (not pulling)
   bool in_cone = false;     // ‖f_xy‖ ≤ μ f_z (implies pushing, or f = 0)
 };
 
@@ -65,6 +66,19 @@ class ContactConsistentTorques {
   const ContactTorques& solve(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::VectorXd>& h,
                               const Eigen::Ref<const Eigen::MatrixXd>& Jc, const Eigen::Ref<const Eigen::VectorXd>& a);
 
+  // The same equation of motion with the forces chosen by ContactForceDistribution instead of
+  // the minimum-norm torques: f from the six base rows, (M a + h)_base = J_c,baseᵀ f, weighted by
+  // the contacts' shares (k entries in [0, 1]; see ContactForceDistribution) and kept pushing,
+  // then τ = (M a + h)_joints − J_c,jointsᵀ f. Exact (residual ~ 0) whenever pushing forces can
+  // carry the base's wrench; a share ramped to 0 gives that contact no force at all.
+  const ContactTorques& solveDistributed(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                                         const Eigen::Ref<const Eigen::VectorXd>& h,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& Jc,
+                                         const Eigen::Ref<const Eigen::VectorXd>& a,
+                                         const Eigen::Ref<const Eigen::VectorXd>& shares);
+  ContactForceDistribution& distribution() { return distribution_; }
+  const ContactForceDistribution& distribution() const { return distribution_; }
+
   const ContactTorques& result() const { return result_; }
   int jointCount() const { return n_; }
   int maxContacts() const { return max_contacts_; }
@@ -78,6 +92,9 @@ class ContactConsistentTorques {
   // x ← Qᵀ x for the reflectors of the last factorization (of `rows` contact rows); x: n + 6 rows.
   void applyQTranspose(Eigen::MatrixXd& x, int rows);
   void checkContacts();
+  // Residual from the inputs, cone checks, saturation and tau_command (after τ and f are set).
+  void finish(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::VectorXd>& h,
+              const Eigen::Ref<const Eigen::MatrixXd>& Jc, const Eigen::Ref<const Eigen::VectorXd>& a);
 
   int n_, nv_, max_contacts_;
   double mu_ = 1.0;
@@ -87,6 +104,8 @@ class ContactConsistentTorques {
   Eigen::MatrixXd rotated_;          // nv × (n + 1): [Qᵀ Sᵀ | Qᵀ (M a + h)]
   Eigen::VectorXd residual_;         // nv
   PseudoInverse pinv_;               // (Q_uᵀ Sᵀ)#, up to nv × n
+  Eigen::MatrixXd base_rows_;        // 6 × 3K: J_c,baseᵀ
+  ContactForceDistribution distribution_;
   ContactTorques result_;
 };
 

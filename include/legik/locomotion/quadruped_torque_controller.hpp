@@ -46,7 +46,12 @@ class QuadrupedTorqueController {
   // the armature) and h(q, v). The feet and COG of tasks() are then current.
   void setState(const Configuration& measured, const Eigen::Ref<const Eigen::VectorXd>& v);
   // Stage 2: a from the prioritized solve, then τ and f. Valid until the next solve.
+  // Without shares: the minimum-norm torques (ContactConsistentTorques::solve). With shares (per
+  // leg, in [0, 1]; the stance legs' are used): the forces by the weighted, pushing distribution
+  // (ContactConsistentTorques::solveDistributed), so a leg's load can be ramped in after its
+  // touch-down and out before its lift-off.
   const ContactTorques& solve(const QuadrupedReferences& refs);
+  const ContactTorques& solve(const QuadrupedReferences& refs, const std::array<double, 4>& shares);
 
   // Keeps this controller's posture damping (see TorqueControlSettings).
   void setConfig(const BalanceConfig& config);
@@ -66,6 +71,7 @@ class QuadrupedTorqueController {
   Eigen::MatrixXd M_;
   Eigen::VectorXd h_;
   ContactConsistentTorques inverse_dynamics_;
+  Eigen::VectorXd stance_shares_;  // 4: the shares of the constrained legs, in leg order
 };
 
 }  // namespace legik

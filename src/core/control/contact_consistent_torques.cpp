@@ -17,7 +17,7 @@ std::string dims(Eigen::Index rows, Eigen::Index cols) { return std::to_string(r
 }  // namespace
 
 ContactConsistentTorques::ContactConsistentTorques(int joint_count, int max_contacts)
-    : n_(joint_count), nv_(joint_count + 6), max_contacts_(max_contacts) {
+    : n_(joint_count), nv_(joint_count + 6), max_contacts_(max_contacts), distribution_(std::max(max_contacts, 0)) {
   if (joint_count < 1)
     throw InvalidArgument("ContactConsistentTorques: joint count must be >= 1, got " + std::to_string(joint_count));
   if (max_contacts < 0 || 3 * max_contacts > nv_)
@@ -31,6 +31,7 @@ ContactConsistentTorques::ContactConsistentTorques(int joint_count, int max_cont
   rotated_.resize(nv_, n_ + 1);
   residual_.resize(nv_);
   pinv_.reserve(nv_, n_);
+  base_rows_.resize(6, rows);
   result_.tau = Eigen::VectorXd::Zero(n_);
   result_.tau_command = Eigen::VectorXd::Zero(n_);
   result_.forces = Eigen::VectorXd::Zero(rows);
@@ -147,7 +148,39 @@ const ContactTorques& ContactConsistentTorques::solve(const Eigen::Ref<const Eig
   for (int i = 0; i < c; ++i)
     if (std::abs(R(i, i)) <= 1e-12 * largest) r.status = SolveStatus::Singular;
   R.triangularView<Eigen::Upper>().solveInPlace(f);
+  finish(M, h, Jc, a);
+  return r;
+}
 
+const ContactTorques& ContactConsistentTorques::solveDistributed(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                                                                 const Eigen::Ref<const Eigen::VectorXd>& h,
+                                                                 const Eigen::Ref<const Eigen::MatrixXd>& Jc,
+                                                                 const Eigen::Ref<const Eigen::VectorXd>& a,
+                                                                 const Eigen::Ref<const Eigen::VectorXd>& shares) {
+  checkSizes(M, h, Jc, a);
+  const int c = static_cast<int>(Jc.rows());
+  ContactTorques& r = result_;
+  r.contact_count = c / 3;
+  auto b = rotated_.col(n_);
+  b.noalias() = M * a;
+  b += h;
+  // The base rows hold no torque (S = [I_n 0]): they alone decide f.
+  base_rows_.leftCols(c) = Jc.rightCols(6).transpose();
+  r.forces.head(c) = distribution_.solve(base_rows_.leftCols(c), b.tail(6), shares);
+  r.status = distribution_.residual() <= 1e-9 * (1.0 + b.tail(6).norm()) ? SolveStatus::Ok : SolveStatus::Singular;
+  // The joint rows then give τ exactly.
+  r.tau = b.head(n_);
+  r.tau.noalias() -= Jc.leftCols(n_).transpose() * r.forces.head(c);
+  finish(M, h, Jc, a);
+  return r;
+}
+
+void ContactConsistentTorques::finish(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                                      const Eigen::Ref<const Eigen::VectorXd>& h,
+                                      const Eigen::Ref<const Eigen::MatrixXd>& Jc,
+                                      const Eigen::Ref<const Eigen::VectorXd>& a) {
+  ContactTorques& r = result_;
+  const auto f = r.forces.head(Jc.rows());
   // ‖M a + h − Sᵀ τ − J_cᵀ f‖, from the inputs, not from the factors.
   residual_.noalias() = M * a;
   residual_ += h;
@@ -162,7 +195,6 @@ const ContactTorques& ContactConsistentTorques::solve(const Eigen::Ref<const Eig
     r.saturated_count += r.saturated[i];
     r.tau_command[i] = std::clamp(r.tau[i], -limits_[i], limits_[i]);
   }
-  return r;
 }
 
 void ContactConsistentTorques::checkContacts() {
@@ -173,7 +205,7 @@ void ContactConsistentTorques::checkContacts() {
     const auto f = r.forces.segment<3>(3 * i);
     check.normal = f.z();
     check.tangential = std::hypot(f.x(), f.y());
-    check.pushing = check.normal > 0.0;
+    check.pushing = check.normal >= 0.0;  // an unloaded contact (f = 0, a share ramped to 0) pulls nothing
     check.in_cone = check.tangential <= mu_ * check.normal;
     r.all_pushing = r.all_pushing && check.pushing;
     r.all_in_cone = r.all_in_cone && check.in_cone;

@@ -24,7 +24,8 @@ QuadrupedTorqueController::QuadrupedTorqueController(const Model& model, const s
       dynamics_data_(model),
       M_(Eigen::MatrixXd::Zero(model.velocityCount(), model.velocityCount())),
       h_(Eigen::VectorXd::Zero(model.velocityCount())),
-      inverse_dynamics_(model.jointCount(), 4) {
+      inverse_dynamics_(model.jointCount(), 4),
+      stance_shares_(Eigen::VectorXd::Ones(4)) {
   if (!std::isfinite(armature_) || armature_ < 0)
     throw InvalidArgument("QuadrupedTorqueController: joint armature must be finite and >= 0, got " +
                           std::to_string(armature_));
@@ -50,6 +51,16 @@ const ContactTorques& QuadrupedTorqueController::solve(const QuadrupedReferences
   const BalanceResult& a = tasks_.solve(refs);
   // J_c = the rows the solve held as stance constraints: the forces act where a keeps the feet.
   return inverse_dynamics_.solve(M_, h_, tasks_.stanceJacobian(), a.qdot);
+}
+
+const ContactTorques& QuadrupedTorqueController::solve(const QuadrupedReferences& refs,
+                                                       const std::array<double, 4>& shares) {
+  const BalanceResult& a = tasks_.solve(refs);
+  // The stance Jacobian's contacts in leg order: the legs the solve constrained.
+  int k = 0;
+  for (int leg = 0; leg < 4; ++leg)
+    if (refs.stance[leg] && leg != refs.swing_leg) stance_shares_[k++] = shares[leg];
+  return inverse_dynamics_.solveDistributed(M_, h_, tasks_.stanceJacobian(), a.qdot, stance_shares_.head(k));
 }
 
 }  // namespace legik
