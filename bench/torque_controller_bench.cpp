@@ -1,7 +1,9 @@
 // One torque-mode controller tick on LittleDog (issue 8, goal ≤ 20 µs median): kinematics,
 // task velocities and drifts J̇v, M(q) by CRBA (+ armature), h(q, v) by RNEA, the prioritized
-// solve at the acceleration level, the contact-consistent torques and forces. The contact set
-// alternates 4 → 3 → 4 legs, as the crawl does.
+// solve at the acceleration level, the contact-consistent torques and forces — by the weighted,
+// pushing force distribution with load shares, as `legik walk --control torque` runs it (and, for
+// comparison, the minimum-norm torques, `_MinimumNorm`). The contact set alternates 4 → 3 → 4
+// legs, as the crawl does, one four-leg tick ramping a leg's share.
 //   ./build/bench/torque_controller_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -42,7 +44,7 @@ struct Setup {
   }
 };
 
-void tick(benchmark::State& state, BalanceMethod method) {
+void tick(benchmark::State& state, BalanceMethod method, bool distributed = true) {
   static const Setup s;
   TorqueControlSettings settings;
   settings.controller.method = method;
@@ -50,10 +52,12 @@ void tick(benchmark::State& state, BalanceMethod method) {
   settings.joint_armature = s.robot.servo.armature;
   settings.torque_limits = s.robot.torqueLimits(s.model);
   QuadrupedTorqueController c(s.model, s.feet, settings);
+  const std::array<double, 4> shares{1.0, 1.0, 1.0, 0.4};
   long i = 0;
   for (auto _ : state) {
     c.setState(s.q, s.v);
-    benchmark::DoNotOptimize(c.solve((i++ % 3 == 0) ? s.four : s.three).tau.data());
+    const QuadrupedReferences& refs = (i++ % 3 == 0) ? s.four : s.three;
+    benchmark::DoNotOptimize((distributed ? c.solve(refs, shares) : c.solve(refs)).tau.data());
   }
 }
 
@@ -61,10 +65,12 @@ void BM_TorqueTick_Method1(benchmark::State& st) { tick(st, BalanceMethod::Metho
 void BM_TorqueTick_Method2(benchmark::State& st) { tick(st, BalanceMethod::Method2); }
 void BM_TorqueTick_Method3(benchmark::State& st) { tick(st, BalanceMethod::Method3); }
 void BM_TorqueTick_AdaptiveMethod3(benchmark::State& st) { tick(st, BalanceMethod::AdaptiveMethod3); }
+void BM_TorqueTick_Method3_MinimumNorm(benchmark::State& st) { tick(st, BalanceMethod::Method3, false); }
 BENCHMARK(BM_TorqueTick_Method1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TorqueTick_Method2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TorqueTick_Method3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TorqueTick_AdaptiveMethod3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TorqueTick_Method3_MinimumNorm)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -70,6 +70,8 @@ void WalkSettings::validate() const {
       throw InvalidArgument("walk: torque-mode gains must be finite and >= 0");
   if (!std::isfinite(torque_gains.stance_damping) || torque_gains.stance_damping < 0)
     throw InvalidArgument("walk: stance damping must be finite and >= 0");
+  if (!std::isfinite(torque_load_ramp) || torque_load_ramp < 0)
+    throw InvalidArgument("walk: torque load ramp must be finite and >= 0, got " + std::to_string(torque_load_ramp));
   if (!std::isfinite(torque_joint_damping) || torque_joint_damping < 0)
     throw InvalidArgument("walk: torque joint damping must be finite and >= 0, got " + std::to_string(torque_joint_damping));
   for (const Push& push : pushes) {
@@ -201,6 +203,28 @@ void WalkSimulation::driveTorques(const ContactTorques& solution, WalkSample& sa
   send(&sample);
 }
 
+std::array<double, 4> WalkSimulation::loadShares(const QuadrupedReferences& refs, const GaitPhase& phase) {
+  // A foot that lands takes no load at once (MuJoCo's contact builds its force over its ~5 ms
+  // time constant while the controller's torques would assume it all within the 2 ms tick), and
+  // a foot that lifts has been unloaded first: shares go 0 → 1 and 1 → 0 by a minimum-jerk
+  // profile, so the planned forces and the torques change smoothly across every contact switch.
+  const double ramp = std::min(settings_.torque_load_ramp, gait_->schedule().shiftDuration() / 3.0);
+  std::array<double, 4> shares{1.0, 1.0, 1.0, 1.0};
+  for (int leg = 0; leg < 4; ++leg) {
+    const bool constrained = refs.stance[leg] && leg != refs.swing_leg;
+    if (constrained && !constrained_[leg]) touchdown_time_[leg] = t_;
+    constrained_[leg] = constrained;
+    if (!constrained) continue;
+    double s = std::clamp((t_ - touchdown_time_[leg]) / ramp, 0.0, 1.0);
+    // The leg that lifts at the end of this shift.
+    if (phase.kind == PhaseKind::Shift && phase.quarter < gait_->schedule().quarterCount() &&
+        gait_->schedule().swingLeg(phase.quarter) == leg)
+      s = std::min(s, std::clamp((phase.end - t_) / ramp, 0.0, 1.0));
+    shares[leg] = std::clamp(minimumJerk(s).value, 0.0, 1.0);  // the polynomial rounds past 1
+  }
+  return shares;
+}
+
 void WalkSimulation::send(WalkSample* sample) {
   const int n = model_.jointCount();
   bool saturated = false;
@@ -316,7 +340,9 @@ bool WalkSimulation::tick() {
   WalkSample& s = log_.back();
   s.lift_off = lift_off;
   if (torque_controller_) {
-    const ContactTorques& solution = torque_controller_->solve(refs);
+    const ContactTorques& solution = settings_.torque_load_ramp > 0
+                                         ? torque_controller_->solve(refs, loadShares(refs, phase))
+                                         : torque_controller_->solve(refs);
     record(refs, controller_->result(), s);
     s.joint_qdot = v_.head(model_.jointCount());  // measured: the command is τ
     for (int leg = 0, k = 0; leg < 4; ++leg) {

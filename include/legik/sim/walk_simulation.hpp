@@ -45,6 +45,10 @@ struct WalkSettings {
   AccelerationGains torque_gains;  // torque mode: the PD law at the acceleration level
   // Torque mode: τ += D (q̇_planned − q̇) per joint, q̇_planned = q̇ + a dt (N·m·s/rad; 0: none).
   double torque_joint_damping = 0.0;
+  // Torque mode: the load of a stance foot is ramped in over this many seconds after its
+  // touch-down and out over as many before its lift-off (at most a third of the shift phase),
+  // by the weighted contact-force distribution; 0: the minimum-norm torques, no ramp.
+  double torque_load_ramp = 0.1;
   GaitParameters gait;             // from the description's defaults unless changed
   double physics_dt = 0.001;       // s
   double control_rate = 500.0;     // Hz; a multiple of the physics rate's divisor
@@ -91,6 +95,8 @@ class WalkSimulation {
   void servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample);
   // Torque mode: the inverse-dynamics torques (plus the joint damping) of the solve just made.
   void driveTorques(const ContactTorques& solution, WalkSample& sample);
+  // Torque mode: each leg's share of the load on this tick (ramps at touch-down and lift-off).
+  std::array<double, 4> loadShares(const QuadrupedReferences& refs, const GaitPhase& phase);
   // torque_ clamped into the limits to the motors, the pushes, the physics substeps.
   void send(WalkSample* sample);
   void record(const QuadrupedReferences& refs, const BalanceResult& result, WalkSample& s);
@@ -118,6 +124,8 @@ class WalkSimulation {
   int previous_swing_ = -1;
   long ticks_ = 0;
   long ticks_since_torque_start_ = 0;
+  std::array<double, 4> touchdown_time_{-1e300, -1e300, -1e300, -1e300};  // torque mode: when each leg last joined the stance (long before the walk: fully loaded)
+  std::array<bool, 4> constrained_{true, true, true, true};  // torque mode: stance rows last tick
   Eigen::Vector3d swing_offset_ = Eigen::Vector3d::Zero();  // measured − planned at lift-off
   std::vector<WalkSample> log_;
   std::vector<Eigen::VectorXd> torques_;  // per control tick, for the replay
