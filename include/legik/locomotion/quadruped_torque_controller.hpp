@@ -27,8 +27,12 @@ struct TorqueControlSettings {
   // so λ = 0.01 passes σ²/(σ² + λ²) ≈ 2e-3 of the height target: the posture level holds the
   // attitude but not the height. At the velocity level the joint servos hold the legs and the
   // height stays; under torque control gravity sinks the body (measured: 6 cm in 3 s, then a
-  // fall). λ = 1e-5 passes 99.9 %, and still bounds y at a singular J_P N.
-  double posture_damping = 1e-5;
+  // fall). λ = 1e-4 passes 94 % there. Why not smaller: the damped inverse's gain σ/(σ² + λ²)
+  // peaks at 1/(2λ), and J_P N has passing directions with σ ~ 1e-5 late in some swings; with
+  // λ = 1e-5 (gain 5e4) their accelerations leak through method 3's damped N_A^λ into the swing
+  // foot, which then diverged (measured: LittleDog's right-front swing of the second cycle, the
+  // walk fell at 11.4 s; λ = 1e-4, 3e-4 and 1e-3 all walk four cycles).
+  double posture_damping = 1e-4;
   AccelerationGains gains;        // the PD gains of ẍ*
   double friction = 1.0;          // μ of the friction-cone check
   double joint_armature = 0.0;    // kg·m², added to every joint's diagonal entry of M
