@@ -22,6 +22,8 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
                  "servo (the paper: q̇ into joint PD servos) | torque (the tasks at the acceleration level, "
                  "inverse-dynamics torques to the motors)")
       ->capture_default_str();
+  cmd.add_option("--load-ramp", o.load_ramp,
+                 "Torque mode: seconds over which a foot's load is ramped in after touch-down and out before lift-off (0: minimum-norm torques)");
   cmd.add_option("--joint-damping", o.joint_damping,
                  "Torque mode: joint damping around the planned velocity [N m s/rad] (default: the walk's)");
   cmd.add_option("--lambda", o.lambda, "Damping λ of methods 2 and 3")->capture_default_str();
@@ -85,6 +87,7 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   s.controller.method = method;
   s.control = sim::parseControlMode(o.control);
   if (o.joint_damping) s.torque_joint_damping = *o.joint_damping;
+  if (o.load_ramp) s.torque_load_ramp = *o.load_ramp;
   s.controller.lambda = o.lambda;
   s.controller.lambda_max = o.lambda_max;
   s.controller.epsilon = o.epsilon;

@@ -24,6 +24,7 @@ struct WalkOptions {
   std::vector<std::string> pushes;          // "T,FX,FY,DURATION" each
   std::optional<double> friction;            // floor friction (default: the robot's)
   std::optional<double> joint_damping;       // torque mode: N·m·s/rad around the planned velocity
+  std::optional<double> load_ramp;           // torque mode: s of the stance-load ramps
   std::string method2_swing = "floating_base";  // floating_base | joint_columns
   std::string posture = "compensated";       // compensated | literal
   std::string out = "out";
