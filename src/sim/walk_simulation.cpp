@@ -15,6 +15,9 @@ namespace legik::sim {
 
 namespace {
 
+// The last part of a swing (as a fraction of it) in which a ground contact counts as its touch-down.
+constexpr double kEarlyTouchdownProgress = 0.75;
+
 Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
@@ -317,6 +320,18 @@ bool WalkSimulation::tick() {
       refs.swing.velocity = -settings_.touchdown_speed * Eigen::Vector3d::UnitZ();
       refs.swing.acceleration.setZero();
     }
+  }
+  // Torque mode: a swing foot that meets the ground before its swing ends (its spline is followed
+  // within millimetres, the ground is not) becomes a stance foot at once, its load ramped in from 0
+  // (loadShares); otherwise its swing task would keep pushing it along a path through the floor.
+  // Latched until the swing phase ends, so the foot does not flip back while its load is still 0.
+  if (phase.kind != PhaseKind::Swing || phase.swing_leg != touched_early_) touched_early_ = -1;
+  if (torque_controller_ && refs.swing_leg >= 0 && refs.swing_leg == phase.swing_leg &&
+      phase.progress >= kEarlyTouchdownProgress && forces_[refs.swing_leg] >= settings_.touchdown_force)
+    touched_early_ = refs.swing_leg;
+  if (touched_early_ >= 0 && refs.swing_leg == touched_early_) {
+    refs.stance[touched_early_] = true;
+    refs.swing_leg = -1;
   }
   refs.cog = gait_->cog(t_);
   refs.cog_height = cog_height_;

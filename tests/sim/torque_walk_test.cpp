@@ -103,13 +103,16 @@ INSTANTIATE_TEST_SUITE_P(LittleDog, TorqueMode, ::testing::Values(BalanceMethod:
                          [](const auto& info) { return std::string(toString(info.param)); });
 
 // The goal: the LittleDog user guide's crawl, a 2.5 s cycle at stride 0.08 m (servo mode
-// falls below 4 s), two cycles with method 1: no fall, ≥ 90 % of the planned 0.16 m.
-TEST(TorqueModeFastCrawl, Method1WalksTwoAndAHalfSecondCycles) {
+// falls below 4 s), two cycles with method 1 and adaptive method 3: no fall, ≥ 90 % of the
+// planned 0.16 m. (Method 3 with a fixed λ = 0.05 falls at this period: README.)
+class TorqueModeFastCrawl : public ::testing::TestWithParam<BalanceMethod> {};
+
+TEST_P(TorqueModeFastCrawl, WalksTwoAndAHalfSecondCycles) {
   const RobotDescription robot = RobotDescription::load(kLittleDog);
   WalkSettings settings = WalkSettings::forRobot(robot);
   settings.gait.period = 2.5;
   settings.gait.cycles = 2;
-  settings.controller.method = BalanceMethod::Method1;
+  settings.controller.method = GetParam();
   settings.control = ControlMode::Torque;
   WalkSimulation sim(robot, settings);
   const WalkMetrics metrics = sim.run();
@@ -117,6 +120,10 @@ TEST(TorqueModeFastCrawl, Method1WalksTwoAndAHalfSecondCycles) {
   EXPECT_GE(metrics.distance, 0.9 * metrics.planned_distance);
   EXPECT_NEAR(metrics.planned_distance, 0.16, 1e-12);
 }
+
+INSTANTIATE_TEST_SUITE_P(LittleDog, TorqueModeFastCrawl,
+                         ::testing::Values(BalanceMethod::Method1, BalanceMethod::AdaptiveMethod3),
+                         [](const auto& info) { return std::string(toString(info.param)); });
 
 TEST(TorqueModeSettings, BadControlModeAndDampingAreRefused) {
   EXPECT_THROW(parseControlMode("bogus"), InvalidArgument);

@@ -119,6 +119,7 @@ class WalkSimulation {
   double t_ = 0.0, end_time_ = 0.0, cog_height_ = 0.0, nominal_height_ = 0.0;
   std::array<bool, 4> in_contact_{true, true, true, true};  // confirmed stance
   int late_leg_ = -1;              // swing finished, touch-down not yet confirmed
+  int touched_early_ = -1;         // torque mode: the swing leg that met the ground before its swing ended
   Eigen::Vector3d late_target_ = Eigen::Vector3d::Zero();
   double late_since_ = 0.0;
   int previous_swing_ = -1;
