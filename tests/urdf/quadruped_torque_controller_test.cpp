@@ -224,12 +224,19 @@ TEST(AccelerationLevel, TorquesAndForcesSatisfyTheEquationOfMotion) {
   for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method2, BalanceMethod::Method3,
                                BalanceMethod::AdaptiveMethod3}) {
     QuadrupedTorqueController c(m, dog().feet, settings(method, 0.05, 10.0));
-    for (int trial = 0; trial < 6; ++trial) {
+    int distributed_checked = 0;
+    // Even trials: the minimum-norm torques; odd: the distributed forces with load shares.
+    for (int trial = 0; trial < 12; ++trial) {
       const Configuration q = dog().configuration(rng);
       const Eigen::VectorXd v = dog().velocity(rng);
-      const QuadrupedReferences r = references(q, trial % 2 == 1);
+      const QuadrupedReferences r = references(q, trial % 4 >= 2);
       c.setState(q, v);
-      const ContactTorques& t = c.solve(r);
+      const bool distributed = trial % 2 == 1;
+      const ContactTorques& t = distributed ? c.solve(r, {1.0, 0.6, 0.3, 1.0}) : c.solve(r);
+      // A distribution that had to unload a foot to keep the rest pushing leaves a base residual:
+      // these random states and accelerations are not all carried by pushing forces.
+      if (distributed && c.torques().status != SolveStatus::Ok) continue;
+      distributed_checked += distributed;
       ASSERT_EQ(t.status, SolveStatus::Ok);
       const Eigen::VectorXd& a = c.acceleration();
       Data data(m);
@@ -252,6 +259,7 @@ TEST(AccelerationLevel, TorquesAndForcesSatisfyTheEquationOfMotion) {
       EXPECT_LT(t.residual, 1e-9 * scale);
       EXPECT_EQ(t.contact_count, r.swing_leg >= 0 ? 3 : 4);
     }
+    EXPECT_GE(distributed_checked, 3) << toString(method) << ": most distributed trials push";
   }
 }
 
@@ -269,6 +277,7 @@ TEST(AccelerationLevel, NoAllocationAcrossContactChanges) {
     for (int i = 0; i < 10; ++i) {
       c.setState(q, v);
       c.solve(i % 2 ? three : four);
+      c.solve(i % 2 ? three : four, {1.0, 0.5, 0.0, 1.0});
     }
     EXPECT_EQ(scope.count(), 0u) << toString(method);
   }
