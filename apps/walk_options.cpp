@@ -32,6 +32,10 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--stride", o.stride, "Forward step of each foot per cycle [m] (default: the robot's)");
   cmd.add_option("--lift", o.lift, "Swing foot lift [m] (default: the robot's)");
   cmd.add_option("--margin", o.margin, "COG stability margin inside the support triangle [m]");
+  cmd.add_option("--swing-fraction", o.swing_fraction, "Share of each quarter-cycle a leg swings, in (0, 1) (default 0.5)");
+  cmd.add_option("--cog-plan", o.cog_plan,
+                 "static (the paper: the COG in the support triangles) | zmp (the cart-table ZMP in them)")
+      ->capture_default_str();
   cmd.add_option("--push", o.pushes, "Push the base: T,FX,FY,DURATION (s, N, N, s); repeatable")->take_all();
   cmd.add_option("--friction", o.friction, "Floor friction coefficient (default: the robot's)");
   cmd.add_option("--method2-swing", o.method2_swing,
@@ -94,6 +98,8 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   if (o.stride) s.gait.stride = *o.stride;
   if (o.lift) s.gait.lift_height = *o.lift;
   if (o.margin) s.gait.stability_margin = *o.margin;
+  if (o.swing_fraction) s.gait.swing_fraction = *o.swing_fraction;
+  s.cog_plan = sim::parseCogPlan(o.cog_plan);
   for (const std::string& p : o.pushes) s.pushes.push_back(parsePush(p));
   if (o.friction) {
     if (!std::isfinite(*o.friction) || *o.friction <= 0 || *o.friction > 10)

@@ -42,6 +42,14 @@ ControlMode parseControlMode(const std::string& name) {
   throw InvalidArgument("unknown control mode '" + name + "' (choose servo or torque)");
 }
 
+const char* toString(CogPlan plan) { return plan == CogPlan::Static ? "static" : "zmp"; }
+
+CogPlan parseCogPlan(const std::string& name) {
+  if (name == "static") return CogPlan::Static;
+  if (name == "zmp") return CogPlan::Zmp;
+  throw InvalidArgument("unknown COG plan '" + name + "' (choose static or zmp)");
+}
+
 WalkSettings WalkSettings::forRobot(const RobotDescription& robot) {
   WalkSettings s;
   s.gait.period = robot.gait.period;
@@ -230,7 +238,14 @@ void WalkSimulation::settle() {
   controller_->setConfiguration(q_);
   FootPositions feet;
   for (int leg = 0; leg < 4; ++leg) feet[leg] = controller_->footPosition(leg);
-  gait_ = std::make_unique<CrawlGait>(settings_.gait, feet, controller_->cog().head<2>());
+  GaitParameters gait = settings_.gait;
+  if (settings_.cog_plan == CogPlan::Zmp && gait.zmp_height == 0.0) {
+    // The cart-table height: the COG above the floor under the feet (foot centres − radius).
+    double floor = 0.0;
+    for (const Eigen::Vector3d& f : feet) floor += 0.25 * f.z();
+    gait.zmp_height = controller_->cog().z() - (floor - robot_.foot_radius);
+  }
+  gait_ = std::make_unique<CrawlGait>(gait, feet, controller_->cog().head<2>());
   cog_height_ = controller_->cog().z();
   end_time_ = gait_->schedule().endTime() + 0.5;
   t_ = 0.0;

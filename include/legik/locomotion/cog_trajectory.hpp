@@ -7,6 +7,16 @@
 // spline moves it from H_{n−1} to H_n. Holds and rest-to-rest splines join with zero velocity
 // and acceleration, so the trajectory is C² over the whole walk. The body advances only in the
 // four-leg shifts, which is what makes the crawl static.
+//
+// With params.zmp_height = z_c > 0 that static plan is the reference of the zero-moment point
+// instead, and the COG is the cart-table trajectory whose ZMP follows it (ZmpPreview): the ZMP
+// then has the guarantees the static COG had (inside the stance triangle with the margin in
+// every swing, inside the four feet in every shift), and the COG's inertia is accounted for.
+// That trajectory is non-causal (it starts moving ~1/ω before its ZMP does), so at t = 0 and at
+// every re-plan the new trajectory and the one being followed differ by a little: a quintic
+// correction, matching position, velocity and acceleration at the re-plan time and fading to
+// zero over the phase that starts there, keeps the COG reference C² (its ZMP departs from the
+// reference by that correction's cart-table ZMP, measured by the tests).
 #pragma once
 
 #include "legik/config.hpp"
@@ -19,6 +29,7 @@
 #include "legik/locomotion/gait_schedule.hpp"
 #include "legik/locomotion/quintic_spline.hpp"
 #include "legik/locomotion/support_polygon.hpp"
+#include "legik/locomotion/zmp_preview.hpp"
 
 namespace legik {
 
@@ -50,11 +61,15 @@ class CogTrajectory {
   // walking: a triangle too small for params.stability_margin (measured feet after a shove or
   // a slip) gets the margin it can hold, half its inradius; a degenerate one (inradius ≈ 0)
   // keeps the previous hold. Returns the smallest margin planned (m), to be reported.
-  // Precondition: feet_at_quarter.size() == Q + 1.
-  double plan(int from_quarter, std::span<const FootPositions> feet_at_quarter);
+  // `now`: the gait time of the re-plan (< 0: before the walk), from which a dynamic plan's
+  // correction fades. Precondition: feet_at_quarter.size() == Q + 1.
+  double plan(int from_quarter, std::span<const FootPositions> feet_at_quarter, double now = -1.0);
 
   // Desired COG xy (world) at time t, with its velocity and acceleration. Allocation-free.
   SplinePoint2d evaluate(double t) const;
+  // The static plan at t: the COG of the static plan, the ZMP reference of the dynamic one.
+  SplinePoint2d staticPlan(double t) const;
+  bool dynamic() const { return schedule_.parameters().zmp_height > 0.0; }
 
   // H_n for n in [−1, Q]: −1 is the start point, Q the final stand point (feet centroid).
   const Eigen::Vector2d& holdPoint(int quarter) const { return holds_[quarter + 1]; }
@@ -62,6 +77,12 @@ class CogTrajectory {
  private:
   GaitSchedule schedule_;
   std::vector<Eigen::Vector2d> holds_;  // holds_[n + 1] = H_n, n = −1..Q
+  // Dynamic plan only: the ZMP reference sampled every kZmpStep, the cart-table solution, and
+  // the correction fading from the last re-plan (time, duration, offsets of c, ċ, c̈).
+  std::vector<Eigen::Vector2d> reference_;
+  ZmpPreview zmp_;
+  double correction_start_ = 0.0, correction_duration_ = 1.0;
+  Eigen::Vector2d correction_[3] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };
 
 }  // namespace legik

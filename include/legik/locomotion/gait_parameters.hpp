@@ -27,6 +27,13 @@ struct GaitParameters {
   // margin: 0 = the point of that region nearest the previous hold (least sway), 1 = the
   // incenter (largest margin). In [0, 1].
   double cog_centering = 0.5;
+  // The COG plan. 0: the static plan above (the paper's): the COG itself holds in the triangle
+  // during swings and moves by minimum-jerk splines in the shifts. > 0: the cart-table height
+  // z_c (m) of a dynamic plan: the static plan becomes the reference of the zero-moment point,
+  // and the COG is the trajectory whose ZMP c − (z_c/g) c̈ follows it exactly (Kajita et al.
+  // 2003; CogTrajectory, ZmpPreview): the ZMP keeps the margins the static COG had, while the
+  // COG moves early and smoothly, overlapping the swings. In [0, 1e3].
+  double zmp_height = 0.0;
   int cycles = 4;  // length of the walk; afterwards the COG shifts to the feet's centre and stands
 };
 

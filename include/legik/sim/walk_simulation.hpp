@@ -34,6 +34,14 @@ struct Push {
 
 enum class ControlMode { Servo, Torque };
 
+// The COG reference of the gait: the paper's static plan (COG in the triangles), or the
+// dynamic one (ZMP in the triangles, GaitParameters::zmp_height) on the cart-table height the
+// robot stands at after settling.
+enum class CogPlan { Static, Zmp };
+const char* toString(CogPlan plan);
+// "static" | "zmp"; InvalidArgument naming the text otherwise.
+CogPlan parseCogPlan(const std::string& name);
+
 const char* toString(ControlMode mode);
 // "servo" | "torque"; InvalidArgument naming the text otherwise.
 ControlMode parseControlMode(const std::string& name);
@@ -46,6 +54,8 @@ struct WalkSettings {
   // Torque mode: τ += D (q̇_planned − q̇) per joint, q̇_planned = q̇ + a dt (N·m·s/rad; 0: none).
   double torque_joint_damping = 0.0;
   GaitParameters gait;             // from the description's defaults unless changed
+  // Zmp with gait.zmp_height = 0: z_c is the COG's height above the feet after settling.
+  CogPlan cog_plan = CogPlan::Static;
   double physics_dt = 0.001;       // s
   double control_rate = 500.0;     // Hz; a multiple of the physics rate's divisor
   double settle_time = 0.5;        // s of standing before the gait starts

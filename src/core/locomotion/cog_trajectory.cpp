@@ -23,8 +23,35 @@ Eigen::Vector2d cogHoldPoint(const Triangle2d& support, const Eigen::Vector2d& p
   return nearest + centering * (incenter(support) - nearest);
 }
 
+namespace {
+
+// s of the dynamic plan's ZMP reference samples: 1 ms resolves a minimum-jerk shift of 0.1 s
+// with a linear-interpolation error below (0.1/100)² / 8 · p̈ ≈ 1e-6 m for p̈ ≈ 10 m/s².
+constexpr double kZmpStep = 0.001;
+
+// Quintic Hermite basis on s ∈ [0, 1]: value, d/ds, d²/ds² of the three functions h_i with
+// h_i^{(j)}(0) = δ_ij and every derivative up to the second zero at s = 1.
+struct Hermite {
+  double v[3], d1[3], d2[3];
+};
+
+Hermite fadeBasis(double s) {
+  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+  return {{1 - 10 * s3 + 15 * s4 - 6 * s5, s - 6 * s3 + 8 * s4 - 3 * s5, 0.5 * (s2 - 3 * s3 + 3 * s4 - s5)},
+          {-30 * s2 + 60 * s3 - 30 * s4, 1 - 18 * s2 + 32 * s3 - 15 * s4, 0.5 * (2 * s - 9 * s2 + 12 * s3 - 5 * s4)},
+          {-60 * s + 180 * s2 - 120 * s3, -36 * s + 96 * s2 - 60 * s3, 0.5 * (2 - 18 * s + 36 * s2 - 20 * s3)}};
+}
+
+}  // namespace
+
 CogTrajectory::CogTrajectory(const GaitSchedule& schedule, const Eigen::Vector2d& start)
-    : schedule_(schedule), holds_(schedule.quarterCount() + 2, start) {}
+    : schedule_(schedule), holds_(schedule.quarterCount() + 2, start) {
+  if (dynamic()) {
+    zmp_ = ZmpPreview(schedule_.parameters().zmp_height, schedule_.endTime(), kZmpStep);
+    reference_.assign(zmp_.sampleCount(), start);
+    zmp_.solve(reference_);
+  }
+}
 
 void CogTrajectory::requireMargin(int from_quarter, std::span<const FootPositions> feet_at_quarter) const {
   const GaitParameters& p = schedule_.parameters();
@@ -46,7 +73,12 @@ void CogTrajectory::requireMargin(int from_quarter, std::span<const FootPosition
   }
 }
 
-double CogTrajectory::plan(int from_quarter, std::span<const FootPositions> feet_at_quarter) {
+double CogTrajectory::plan(int from_quarter, std::span<const FootPositions> feet_at_quarter, double now) {
+  // The trajectory being followed, before the holds change (before the walk: rest at the start).
+  const double t_replan = std::max(now, 0.0);
+  SplinePoint2d followed;
+  followed.position = holds_.front();
+  if (dynamic() && now >= 0.0) followed = evaluate(t_replan);
   // Below this inradius (m) a triangle is degenerate: no interior point can be trusted.
   constexpr double kDegenerate = 1e-6;
   const GaitParameters& p = schedule_.parameters();
@@ -68,10 +100,40 @@ double CogTrajectory::plan(int from_quarter, std::span<const FootPositions> feet
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const Eigen::Vector3d& f : feet_at_quarter[q_count]) centroid += 0.25 * f.head<2>();
   holds_[q_count + 1] = centroid;
+  if (dynamic()) {
+    for (int k = 0; k < zmp_.sampleCount(); ++k) reference_[k] = staticPlan(zmp_.sampleTime(k)).position;
+    zmp_.solve(reference_);
+    const SplinePoint2d fresh = zmp_.evaluate(t_replan);
+    const GaitPhase ph = schedule_.phaseAt(t_replan);
+    correction_start_ = t_replan;
+    correction_duration_ = ph.kind == PhaseKind::Stand ? schedule_.shiftDuration() : ph.end - t_replan;
+    if (!(correction_duration_ > 0.0)) correction_duration_ = schedule_.shiftDuration();
+    correction_[0] = followed.position - fresh.position;
+    correction_[1] = followed.velocity - fresh.velocity;
+    correction_[2] = followed.acceleration - fresh.acceleration;
+  }
   return smallest;
 }
 
 SplinePoint2d CogTrajectory::evaluate(double t) const {
+  if (!dynamic() || !(t >= 0.0)) return staticPlan(t);
+  SplinePoint2d out = zmp_.evaluate(t);
+  const double T = correction_duration_;
+  const double s = (t - correction_start_) / T;
+  if (s >= 0.0 && s < 1.0) {
+    // c += Σ h_i(s) T^i Δ_i: position, velocity, acceleration offsets at the re-plan, faded out.
+    const Hermite h = fadeBasis(s);
+    for (int i = 0; i < 3; ++i) {
+      const double scale = i == 0 ? 1.0 : (i == 1 ? T : T * T);
+      out.position += h.v[i] * scale * correction_[i];
+      out.velocity += h.d1[i] * scale / T * correction_[i];
+      out.acceleration += h.d2[i] * scale / (T * T) * correction_[i];
+    }
+  }
+  return out;
+}
+
+SplinePoint2d CogTrajectory::staticPlan(double t) const {
   const GaitPhase ph = schedule_.phaseAt(t);
   SplinePoint2d out;
   switch (ph.kind) {

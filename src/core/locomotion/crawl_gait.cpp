@@ -73,7 +73,7 @@ void CrawlGait::replan(double t, const FootPositions& measured_feet) {
     scratch_[from] = measured_feet;
   }
   predictFrom(from);
-  const double margin = cog_.plan(from, scratch_);
+  const double margin = cog_.plan(from, scratch_, t);
   if (margin < schedule_.parameters().stability_margin) {
     ++degradation_.reduced_margins;
     degradation_.smallest_margin = std::min(degradation_.smallest_margin, margin);

@@ -44,12 +44,15 @@ void validate(const GaitParameters& p) {
   if (!std::isfinite(p.cog_centering) || p.cog_centering < 0.0 || p.cog_centering > 1.0) {
     fail("cog_centering must be in [0, 1], got " + str(p.cog_centering));
   }
+  if (!std::isfinite(p.zmp_height) || p.zmp_height < 0.0)
+    fail("zmp_height must be finite and >= 0 (0: the static COG plan), got " + str(p.zmp_height));
   // Lengths of a robot of at most bounds::max_length; the robot-specific limits (the legs'
   // reach, the support triangles' size, the control rate) are checked by the walk.
   requireAtMost("period", p.period, bounds::max_gait_period, "s");
   requireAtMost("stride", p.stride, bounds::max_length, "m");
   requireAtMost("lift_height", p.lift_height, bounds::max_length, "m");
   requireAtMost("stability_margin", p.stability_margin, bounds::max_length, "m");
+  requireAtMost("zmp_height", p.zmp_height, bounds::max_length, "m");
   if (p.cycles < 1) fail("cycles must be >= 1, got " + std::to_string(p.cycles));
   bool seen[4] = {false, false, false, false};
   bool permutation = true;
