@@ -34,7 +34,8 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--margin", o.margin, "COG stability margin inside the support triangle [m]");
   cmd.add_option("--swing-fraction", o.swing_fraction, "Share of each quarter-cycle a leg swings, in (0, 1) (default 0.5)");
   cmd.add_option("--cog-plan", o.cog_plan,
-                 "static (the paper: the COG in the support triangles) | zmp (the cart-table ZMP in them)")
+                 "auto (static at periods >= 4 s, zmp below) | static (the paper: the COG in the support "
+                 "triangles) | zmp (the cart-table ZMP in them, for fast crawls)")
       ->capture_default_str();
   cmd.add_option("--push", o.pushes, "Push the base: T,FX,FY,DURATION (s, N, N, s); repeatable")->take_all();
   cmd.add_option("--friction", o.friction, "Floor friction coefficient (default: the robot's)");
@@ -99,7 +100,13 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   if (o.lift) s.gait.lift_height = *o.lift;
   if (o.margin) s.gait.stability_margin = *o.margin;
   if (o.swing_fraction) s.gait.swing_fraction = *o.swing_fraction;
-  s.cog_plan = sim::parseCogPlan(o.cog_plan);
+  // auto: the paper's static plan where it walks (LittleDog, every stride: periods >= 4 s), and
+  // where its 4->3 switches are the smoother (the static COG rests at each lift-off; the
+  // dynamic one moves through it: method 3's knee jump at 6 s is 0.08 rad/s static, 0.20 zmp);
+  // the dynamic plan below, where the static one falls (3 s and shorter).
+  constexpr double kStaticPlanShortestPeriod = 4.0;
+  if (o.cog_plan == "auto") s.cog_plan = s.gait.period >= kStaticPlanShortestPeriod ? sim::CogPlan::Static : sim::CogPlan::Zmp;
+  else s.cog_plan = sim::parseCogPlan(o.cog_plan);
   for (const std::string& p : o.pushes) s.pushes.push_back(parsePush(p));
   if (o.friction) {
     if (!std::isfinite(*o.friction) || *o.friction <= 0 || *o.friction > 10)

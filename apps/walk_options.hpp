@@ -21,7 +21,7 @@ struct WalkOptions {
   int cycles = 3;
   // Unset: the robot description's value.
   std::optional<double> period, stride, lift, margin, swing_fraction;
-  std::string cog_plan = "static";           // static | zmp
+  std::string cog_plan = "auto";             // auto | static | zmp
   std::vector<std::string> pushes;          // "T,FX,FY,DURATION" each
   std::optional<double> friction;            // floor friction (default: the robot's)
   std::optional<double> joint_damping;       // torque mode: N·m·s/rad around the planned velocity

@@ -57,3 +57,13 @@ add_test(NAME cli.walk_pushed COMMAND $<TARGET_FILE:legik> walk --cycles 1 --pus
 add_test(NAME cli.robustness_tiny
          COMMAND sh -c "rm -f '${_out}/rob/robustness.json' && '$<TARGET_FILE:legik>' robustness --controllers method1 --directions 90 --iterations 1 --no-figures --out '${_out}/rob' && grep -q largest_survived_N '${_out}/rob/robustness.json'")
 set_tests_properties(cli.robustness_tiny PROPERTIES LABELS long TIMEOUT 300)
+
+# The speed sweep on a tiny grid: two walks in parallel, its table, CSV (one row per walk, the
+# user guide's crawl walking) and JSON; and its bad input.
+add_test(NAME cli.sweep_tiny
+         COMMAND sh -c "rm -rf '${_out}/sweep' && '$<TARGET_FILE:legik>' sweep --periods 2.5 --strides 0.08 --controllers method1 method3 --cycles 1 --no-figures --out '${_out}/sweep' && test $(grep -c '^servo,method[13],2.5,0.08,zmp,3.2,walks,' '${_out}/sweep/sweep.csv') -eq 2 && grep -q planned_speed_cm_s '${_out}/sweep/sweep.json'")
+set_tests_properties(cli.sweep_tiny PROPERTIES TIMEOUT 300)
+legik_cli_error(sweep_bad_controller "unknown controller 'bogus'" sweep --controllers bogus --out ${_out})
+legik_cli_error(sweep_bad_threads "--threads must be >= 0" sweep --threads -1 --out ${_out})
+legik_cli_error(bad_cog_plan "unknown COG plan 'bogus'" walk --cog-plan bogus --out ${_out})
+legik_cli_error(bad_swing_fraction "swing_fraction must be in" walk --swing-fraction 1.5 --out ${_out})
