@@ -32,7 +32,7 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--stride", o.stride, "Forward step of each foot per cycle [m] (default: the robot's)");
   cmd.add_option("--lift", o.lift, "Swing foot lift [m] (default: the robot's)");
   cmd.add_option("--margin", o.margin, "COG stability margin inside the support triangle [m]");
-  cmd.add_option("--swing-fraction", o.swing_fraction, "Share of each quarter-cycle a leg swings, in (0, 1) (default 0.5)");
+  cmd.add_option("--swing-fraction", o.swing_fraction, "Share of each quarter-cycle a leg swings, in (0, 1) (default: 0.5 static plan, 0.7 zmp)");
   cmd.add_option("--cog-plan", o.cog_plan,
                  "auto (static at periods >= 4 s, zmp below) | static (the paper: the COG in the support "
                  "triangles) | zmp (the cart-table ZMP in them, for fast crawls)")
@@ -99,7 +99,6 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   if (o.stride) s.gait.stride = *o.stride;
   if (o.lift) s.gait.lift_height = *o.lift;
   if (o.margin) s.gait.stability_margin = *o.margin;
-  if (o.swing_fraction) s.gait.swing_fraction = *o.swing_fraction;
   // auto: the paper's static plan where it walks (LittleDog, every stride: periods >= 4 s), and
   // where its 4->3 switches are the smoother (the static COG rests at each lift-off; the
   // dynamic one moves through it: method 3's knee jump at 6 s is 0.08 rad/s static, 0.20 zmp);
@@ -107,6 +106,7 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   constexpr double kStaticPlanShortestPeriod = 4.0;
   if (o.cog_plan == "auto") s.cog_plan = s.gait.period >= kStaticPlanShortestPeriod ? sim::CogPlan::Static : sim::CogPlan::Zmp;
   else s.cog_plan = sim::parseCogPlan(o.cog_plan);
+  s.gait.swing_fraction = o.swing_fraction ? *o.swing_fraction : defaultSwingFraction(s.cog_plan == sim::CogPlan::Zmp);
   for (const std::string& p : o.pushes) s.pushes.push_back(parsePush(p));
   if (o.friction) {
     if (!std::isfinite(*o.friction) || *o.friction <= 0 || *o.friction > 10)

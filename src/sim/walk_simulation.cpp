@@ -248,8 +248,8 @@ void WalkSimulation::settle() {
   gait_ = std::make_unique<CrawlGait>(gait, feet, controller_->cog().head<2>());
   cog_height_ = controller_->cog().z();
   end_time_ = gait_->schedule().endTime() + 0.5;
-  t_ = 0.0;
-  log_.reserve(static_cast<size_t>((end_time_ + 1) * settings_.control_rate));
+  t_ = gait_->startTime();  // 0, or the dynamic COG plan's lead-in before the first shift
+  log_.reserve(static_cast<size_t>((end_time_ - t_ + 1) * settings_.control_rate));
   torques_.reserve(torques_.size() + log_.capacity());
   pushes_applied_.reserve(torques_.capacity());
 }

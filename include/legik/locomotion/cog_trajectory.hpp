@@ -12,11 +12,12 @@
 // instead, and the COG is the cart-table trajectory whose ZMP follows it (ZmpPreview): the ZMP
 // then has the guarantees the static COG had (inside the stance triangle with the margin in
 // every swing, inside the four feet in every shift), and the COG's inertia is accounted for.
-// That trajectory is non-causal (it starts moving ~1/ω before its ZMP does), so at t = 0 and at
-// every re-plan the new trajectory and the one being followed differ by a little: a quintic
-// correction, matching position, velocity and acceleration at the re-plan time and fading to
-// zero over the phase that starts there, keeps the COG reference C² (its ZMP departs from the
-// reference by that correction's cart-table ZMP, measured by the tests).
+// That trajectory is non-causal: it starts moving ~1/ω before its ZMP does. So the dynamic plan
+// starts a lead-in of 4/ω (e^{−4}: 2 % of the anticipation left) before t = 0, in the four-leg
+// stand, and at its start and at every re-plan the new trajectory and the one being followed
+// differ by a little: a quintic correction, matching position, velocity and acceleration at
+// that time and fading to zero over the phase that starts there, keeps the COG reference C²
+// (its ZMP departs from the reference by that correction's cart-table ZMP, tested).
 #pragma once
 
 #include "legik/config.hpp"
@@ -61,8 +62,8 @@ class CogTrajectory {
   // walking: a triangle too small for params.stability_margin (measured feet after a shove or
   // a slip) gets the margin it can hold, half its inradius; a degenerate one (inradius ≈ 0)
   // keeps the previous hold. Returns the smallest margin planned (m), to be reported.
-  // `now`: the gait time of the re-plan (< 0: before the walk), from which a dynamic plan's
-  // correction fades. Precondition: feet_at_quarter.size() == Q + 1.
+  // `now`: the gait time of the re-plan (before startTime(): before the walk), from which a
+  // dynamic plan's correction fades. Precondition: feet_at_quarter.size() == Q + 1.
   double plan(int from_quarter, std::span<const FootPositions> feet_at_quarter, double now = -1.0);
 
   // Desired COG xy (world) at time t, with its velocity and acceleration. Allocation-free.
@@ -70,6 +71,9 @@ class CogTrajectory {
   // The static plan at t: the COG of the static plan, the ZMP reference of the dynamic one.
   SplinePoint2d staticPlan(double t) const;
   bool dynamic() const { return schedule_.parameters().zmp_height > 0.0; }
+  // When the COG starts to move: 0 for the static plan, −(the lead-in) for the dynamic one. A
+  // controller follows evaluate() from then on (the gait's phase is the stand until t = 0).
+  double startTime() const { return start_time_; }
 
   // H_n for n in [−1, Q]: −1 is the start point, Q the final stand point (feet centroid).
   const Eigen::Vector2d& holdPoint(int quarter) const { return holds_[quarter + 1]; }
@@ -81,6 +85,7 @@ class CogTrajectory {
   // the correction fading from the last re-plan (time, duration, offsets of c, ċ, c̈).
   std::vector<Eigen::Vector2d> reference_;
   ZmpPreview zmp_;
+  double start_time_ = 0.0;
   double correction_start_ = 0.0, correction_duration_ = 1.0;
   Eigen::Vector2d correction_[3] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };

@@ -72,6 +72,8 @@ class CrawlGait {
   GaitPhase phase(double t) const { return schedule_.phaseAt(t); }
   // Desired COG xy (world), velocity, acceleration; C² in t.
   SplinePoint2d cog(double t) const { return cog_.evaluate(t); }
+  // When the COG starts to move (≤ 0): the dynamic plan's lead-in before the first shift.
+  double startTime() const { return cog_.startTime(); }
   // Desired position, velocity, acceleration (world) of `leg`: its swing spline while it
   // swings, otherwise its planned foothold at rest.
   SplinePoint3d foot(int leg, double t) const;

@@ -9,7 +9,7 @@
 // horizon grows: the COG starts moving before the ZMP does, by about 1/ω (0.12 s for
 // LittleDog's z_c ≈ 0.14 m).
 //
-// The reference is given as samples p_k = p(k h), k = 0..N, linear in between, constant before
+// The reference is given as samples p_k = p(t_0 + k h), k = 0..N, linear in between, constant before
 // the first and after the last; F and B are then computed exactly by one forward and one
 // backward recursion.
 #pragma once
@@ -29,13 +29,14 @@ inline constexpr double kGravity = 9.81;  // m/s², the cart-table model's g
 class ZmpPreview {
  public:
   ZmpPreview() = default;
-  // `height`: z_c (m, > 0); samples at t = 0, step, ..., `end_time` (≥ 0). Allocates here only.
-  ZmpPreview(double height, double end_time, double step);
+  // `height`: z_c (m, > 0); samples at t = start_time, start_time + step, ... up to past
+  // `end_time` (≥ start_time). Allocates here only.
+  ZmpPreview(double height, double start_time, double end_time, double step);
 
   double omega() const { return omega_; }
   double step() const { return step_; }
   int sampleCount() const { return static_cast<int>(f_.size()); }
-  double sampleTime(int k) const { return k * step_; }
+  double sampleTime(int k) const { return start_ + k * step_; }
 
   // Recomputes c from the reference samples (size sampleCount()). Allocation-free, O(N).
   void solve(std::span<const Eigen::Vector2d> reference);
@@ -47,7 +48,7 @@ class ZmpPreview {
   Eigen::Vector2d reference(double t) const;
 
  private:
-  double omega_ = 0.0, step_ = 0.0;
+  double omega_ = 0.0, start_ = 0.0, step_ = 0.0;
   std::vector<Eigen::Vector2d> p_, f_, b_;  // reference, F and B at the samples
 };
 

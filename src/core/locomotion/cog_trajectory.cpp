@@ -1,6 +1,7 @@
 #include "legik/locomotion/cog_trajectory.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "legik/error.hpp"
@@ -47,7 +48,9 @@ Hermite fadeBasis(double s) {
 CogTrajectory::CogTrajectory(const GaitSchedule& schedule, const Eigen::Vector2d& start)
     : schedule_(schedule), holds_(schedule.quarterCount() + 2, start) {
   if (dynamic()) {
-    zmp_ = ZmpPreview(schedule_.parameters().zmp_height, schedule_.endTime(), kZmpStep);
+    const double omega = std::sqrt(kGravity / schedule_.parameters().zmp_height);
+    start_time_ = -4.0 / omega;
+    zmp_ = ZmpPreview(schedule_.parameters().zmp_height, start_time_, schedule_.endTime(), kZmpStep);
     reference_.assign(zmp_.sampleCount(), start);
     zmp_.solve(reference_);
   }
@@ -75,10 +78,11 @@ void CogTrajectory::requireMargin(int from_quarter, std::span<const FootPosition
 
 double CogTrajectory::plan(int from_quarter, std::span<const FootPositions> feet_at_quarter, double now) {
   // The trajectory being followed, before the holds change (before the walk: rest at the start).
-  const double t_replan = std::max(now, 0.0);
+  const bool before_walk = !(now >= start_time_);
+  const double t_replan = before_walk ? start_time_ : now;
   SplinePoint2d followed;
   followed.position = holds_.front();
-  if (dynamic() && now >= 0.0) followed = evaluate(t_replan);
+  if (dynamic() && !before_walk) followed = evaluate(t_replan);
   // Below this inradius (m) a triangle is degenerate: no interior point can be trusted.
   constexpr double kDegenerate = 1e-6;
   const GaitParameters& p = schedule_.parameters();
@@ -106,7 +110,8 @@ double CogTrajectory::plan(int from_quarter, std::span<const FootPositions> feet
     const SplinePoint2d fresh = zmp_.evaluate(t_replan);
     const GaitPhase ph = schedule_.phaseAt(t_replan);
     correction_start_ = t_replan;
-    correction_duration_ = ph.kind == PhaseKind::Stand ? schedule_.shiftDuration() : ph.end - t_replan;
+    // Over the phase that starts here; before the walk, over the lead-in.
+    correction_duration_ = ph.kind == PhaseKind::Stand ? -start_time_ : ph.end - t_replan;
     if (!(correction_duration_ > 0.0)) correction_duration_ = schedule_.shiftDuration();
     correction_[0] = followed.position - fresh.position;
     correction_[1] = followed.velocity - fresh.velocity;
@@ -116,7 +121,7 @@ double CogTrajectory::plan(int from_quarter, std::span<const FootPositions> feet
 }
 
 SplinePoint2d CogTrajectory::evaluate(double t) const {
-  if (!dynamic() || !(t >= 0.0)) return staticPlan(t);
+  if (!dynamic() || !(t >= start_time_)) return staticPlan(t);
   SplinePoint2d out = zmp_.evaluate(t);
   const double T = correction_duration_;
   const double s = (t - correction_start_) / T;

@@ -1,6 +1,7 @@
 #include "legik/locomotion/crawl_gait.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -39,7 +40,7 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet,
   }
   cog_.requireMargin(0, nominal_);  // validation: the walk itself only degrades
   degradation_.smallest_margin = params.stability_margin;
-  replan(-1.0, feet);
+  replan(-std::numeric_limits<double>::infinity(), feet);  // before the walk
   last_phase_ = -1;
 }
 

@@ -23,9 +23,9 @@ SpanWeights spanWeights(double x) {
 
 }  // namespace
 
-ZmpPreview::ZmpPreview(double height, double end_time, double step)
-    : omega_(std::sqrt(kGravity / height)), step_(step) {
-  const int n = static_cast<int>(std::ceil(std::max(end_time, 0.0) / step)) + 2;
+ZmpPreview::ZmpPreview(double height, double start_time, double end_time, double step)
+    : omega_(std::sqrt(kGravity / height)), start_(start_time), step_(step) {
+  const int n = static_cast<int>(std::ceil(std::max(end_time - start_time, 0.0) / step)) + 2;
   p_.assign(n, Eigen::Vector2d::Zero());
   f_ = p_;
   b_ = p_;
@@ -43,9 +43,9 @@ void ZmpPreview::solve(std::span<const Eigen::Vector2d> p) {
 
 Eigen::Vector2d ZmpPreview::reference(double t) const {
   const int n = sampleCount();
-  if (!(t > 0.0)) return p_[0];
+  if (!(t > start_)) return p_[0];
   if (t >= sampleTime(n - 1)) return p_[n - 1];
-  const int k = std::min(static_cast<int>(t / step_), n - 2);
+  const int k = std::min(static_cast<int>((t - start_) / step_), n - 2);
   const double s = (t - sampleTime(k)) / step_;
   return (1.0 - s) * p_[k] + s * p_[k + 1];
 }
@@ -56,16 +56,16 @@ SplinePoint2d ZmpPreview::evaluate(double t) const {
   Eigen::Vector2d f, b;
   const Eigen::Vector2d p = reference(t);
   // exp() of more than 700 overflows; e^{−700} is already 0 to double precision.
-  if (!(t > 0.0)) {  // before the samples: F = p_0, B relaxes toward it backward in time
+  if (!(t > start_)) {  // before the samples: F = p_0, B relaxes toward it backward in time
     f = p_[0];
-    b = p_[0] + std::exp(-std::min(-omega_ * t, 700.0)) * (b_[0] - p_[0]);
+    b = p_[0] + std::exp(-std::min(omega_ * (start_ - t), 700.0)) * (b_[0] - p_[0]);
   } else if (t >= t_last) {  // after: B = p_N, F relaxes toward it
     b = p_[n - 1];
     f = p_[n - 1] + std::exp(-std::min(omega_ * (t - t_last), 700.0)) * (f_[n - 1] - p_[n - 1]);
   } else {
     // Inside step k, τ = t − t_k: F(t) = e^{−ωτ} F_k + (integral over [t_k, t]),
     // B(t) = e^{−ω(h−τ)} B_{k+1} + (integral over [t, t_{k+1}]), p linear on both pieces.
-    const int k = std::min(static_cast<int>(t / step_), n - 2);
+    const int k = std::min(static_cast<int>((t - start_) / step_), n - 2);
     const double tau = t - sampleTime(k);
     const SpanWeights before = spanWeights(omega_ * tau);
     const SpanWeights after = spanWeights(omega_ * (step_ - tau));

@@ -1,0 +1,55 @@
+// The fast crawl (issue 9) on flat ground, default LittleDog, servo mode, 5 cycles: the speed
+// targets walk without falling and cover at least 90 % of the planned distance.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "legik/sim/walk_simulation.hpp"
+
+namespace legik::sim {
+namespace {
+
+const std::string kLittleDog = std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json";
+
+WalkMetrics fastWalk(BalanceMethod method, double period, double stride, CogPlan plan = CogPlan::Zmp) {
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  WalkSettings settings = WalkSettings::forRobot(robot);
+  settings.gait.cycles = 5;
+  settings.gait.period = period;
+  settings.gait.stride = stride;
+  settings.cog_plan = plan;
+  settings.gait.swing_fraction = defaultSwingFraction(plan == CogPlan::Zmp);  // as `legik walk`
+  settings.controller.method = method;
+  settings.distortion_every = 0;
+  WalkSimulation walk(robot, settings);
+  return walk.run();
+}
+
+void expectWalks(const WalkMetrics& m) {
+  EXPECT_FALSE(m.fell) << m.end;
+  EXPECT_GE(m.distance, 0.9 * m.planned_distance) << m.distance << " of " << m.planned_distance << " m";
+}
+
+// Target 1: LittleDog's user-guide crawl, 2.5 s cycles of 0.08 m (3.2 cm/s).
+TEST(FastCrawl, UserGuideCrawlWalksWithMethods1And3AndAdaptive) {
+  for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method3, BalanceMethod::AdaptiveMethod3}) {
+    SCOPED_TRACE(toString(method));
+    expectWalks(fastWalk(method, 2.5, 0.08));
+  }
+}
+
+// Target 2: DARPA Learning Locomotion's minimum, >= 7.2 cm/s: 1.2 s cycles of 0.09 m (7.5 cm/s).
+TEST(FastCrawl, LearningLocomotionSpeedWalksWithMethods1And3) {
+  for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method3}) {
+    SCOPED_TRACE(toString(method));
+    expectWalks(fastWalk(method, 1.2, 0.09));
+  }
+}
+
+// Why the dynamic plan: the paper's static plan, the same user-guide crawl, falls.
+TEST(FastCrawl, TheStaticPlanFallsAtTheUserGuidePace) {
+  EXPECT_TRUE(fastWalk(BalanceMethod::Method3, 2.5, 0.08, CogPlan::Static).fell);
+}
+
+}  // namespace
+}  // namespace legik::sim
