@@ -46,6 +46,16 @@ TEST(FastCrawl, LearningLocomotionSpeedWalksWithMethods1And3) {
   }
 }
 
+// Target 3 (stretch): the best team's final 11.2 cm/s: 0.8 s cycles of 0.1 m (12.5 cm/s planned).
+TEST(FastCrawl, BestTeamSpeedWalksWithMethod3AndAdaptive) {
+  for (BalanceMethod method : {BalanceMethod::Method3, BalanceMethod::AdaptiveMethod3}) {
+    SCOPED_TRACE(toString(method));
+    const WalkMetrics m = fastWalk(method, 0.8, 0.1);
+    expectWalks(m);
+    EXPECT_GE(m.distance / (5 * 0.8), 0.112) << "m/s";
+  }
+}
+
 // Why the dynamic plan: the paper's static plan, the same user-guide crawl, falls.
 TEST(FastCrawl, TheStaticPlanFallsAtTheUserGuidePace) {
   EXPECT_TRUE(fastWalk(BalanceMethod::Method3, 2.5, 0.08, CogPlan::Static).fell);
