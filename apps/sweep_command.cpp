@@ -27,6 +27,7 @@ struct SweepPoint {
   std::string cog_plan;  // the COG plan walked (static | zmp; auto resolves per period)
   std::string status;  // walks | falls | short (distance < 90 % of planned) | refused
   std::string reason;  // why refused, or where it fell
+  double end_time = 0.0;  // s, gait time at the end of the walk (of the fall, if it fell)
   sim::WalkMetrics metrics;
   double plannedSpeed() const { return stride / period; }  // m/s
   double distanceRatio() const {
@@ -48,6 +49,7 @@ void runPoint(const RobotDescription& robot, const WalkOptions& base, SweepPoint
     settings.distortion_every = 0;  // a diagnostic the sweep does not report
     sim::WalkSimulation walk(robot, settings);
     p.metrics = walk.run();
+    p.end_time = walk.time();
   } catch (const InvalidArgument& e) {
     p.status = "refused";
     p.reason = e.what();
@@ -126,7 +128,7 @@ void printTable(std::ostream& out, const std::vector<SweepPoint>& points, const 
           if (p.control != control || p.controller != controller || p.period != period || p.stride != stride) continue;
           if (p.status == "refused") std::snprintf(cell, sizeof cell, "%20s", "refused");
           else if (p.status == "falls")
-            std::snprintf(cell, sizeof cell, "%9.2f fell@%5.2fs", 100 * p.plannedSpeed(), p.metrics.duration);
+            std::snprintf(cell, sizeof cell, "%9.2f fell@%5.2fs", 100 * p.plannedSpeed(), p.end_time);
           else
             std::snprintf(cell, sizeof cell, "%9.2f %-5s %4.0f%%", 100 * p.plannedSpeed(), p.status.c_str(),
                           100 * p.distanceRatio());
