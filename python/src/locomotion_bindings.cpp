@@ -40,6 +40,7 @@ void bindLocomotion(py::module_& m) {
       .def_readwrite("swing_fraction", &GaitParameters::swing_fraction)
       .def_readwrite("stability_margin", &GaitParameters::stability_margin)
       .def_readwrite("cog_centering", &GaitParameters::cog_centering)
+      .def_readwrite("zmp_height", &GaitParameters::zmp_height)
       .def_readwrite("cycles", &GaitParameters::cycles)
       .def("validate", [](const GaitParameters& g) { validate(g); });
 

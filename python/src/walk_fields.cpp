@@ -127,6 +127,7 @@ const std::vector<SettingField>& settingFields() {
       setting("swing_fraction", &WalkSettings::gait, &GaitParameters::swing_fraction),
       setting("margin", &WalkSettings::gait, &GaitParameters::stability_margin),
       setting("cog_centering", &WalkSettings::gait, &GaitParameters::cog_centering),
+      setting("zmp_height", &WalkSettings::gait, &GaitParameters::zmp_height),
       setting("physics_dt", &WalkSettings::physics_dt),
       setting("control_rate", &WalkSettings::control_rate),
       setting("settle_time", &WalkSettings::settle_time),
