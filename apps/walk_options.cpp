@@ -33,6 +33,10 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--lift", o.lift, "Swing foot lift [m] (default: the robot's)");
   cmd.add_option("--margin", o.margin, "COG stability margin inside the support triangle [m]");
   cmd.add_option("--swing-fraction", o.swing_fraction, "Share of each quarter-cycle a leg swings, in (0, 1) (default: 0.5 static plan, 0.7 zmp)");
+  cmd.add_option("--feedforward", o.feedforward,
+                 "Servo mode: torque added to the PD servos: auto (none with the static COG plan, dynamics with zmp) | "
+                 "none (the paper) | gravity | dynamics (contact-consistent inverse dynamics)")
+      ->capture_default_str();
   cmd.add_option("--cog-plan", o.cog_plan,
                  "auto (static at periods >= 4 s, zmp below) | static (the paper: the COG in the support "
                  "triangles) | zmp (the cart-table ZMP in them, for fast crawls)")
@@ -106,6 +110,14 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   constexpr double kStaticPlanShortestPeriod = 4.0;
   if (o.cog_plan == "auto") s.cog_plan = s.gait.period >= kStaticPlanShortestPeriod ? sim::CogPlan::Static : sim::CogPlan::Zmp;
   else s.cog_plan = sim::parseCogPlan(o.cog_plan);
+  // auto: the paper's plain PD servos with the paper's static plan (its evaluation and figures
+  // stay the paper's setup), the dynamics feed-forward with the fast crawl's plan, where a kp 25
+  // servo alone lags into saturation (method 1 at 0.9 s x 0.10 m: 34 % saturated ticks and a
+  // fall without it, 8 % and a walk with it). At 6 s it helps too (COG error 1.54 -> 0.83 mm RMS
+  // for method 1), measured and reported, but the default there stays the paper's.
+  if (o.feedforward == "auto")
+    s.servo_feedforward = s.cog_plan == sim::CogPlan::Zmp ? sim::ServoFeedforward::Dynamics : sim::ServoFeedforward::None;
+  else s.servo_feedforward = sim::parseServoFeedforward(o.feedforward);
   s.gait.swing_fraction = o.swing_fraction ? *o.swing_fraction : defaultSwingFraction(s.cog_plan == sim::CogPlan::Zmp);
   for (const std::string& p : o.pushes) s.pushes.push_back(parsePush(p));
   if (o.friction) {

@@ -21,6 +21,7 @@ struct WalkOptions {
   int cycles = 3;
   // Unset: the robot description's value.
   std::optional<double> period, stride, lift, margin, swing_fraction;
+  std::string feedforward = "auto";          // servo mode: auto | none | gravity | dynamics
   std::string cog_plan = "auto";             // auto | static | zmp
   std::vector<std::string> pushes;          // "T,FX,FY,DURATION" each
   std::optional<double> friction;            // floor friction (default: the robot's)

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "legik/error.hpp"
+#include "legik/model/dynamics.hpp"
 #include "legik/model/kinematics.hpp"
 #include "legik/locomotion/support_polygon.hpp"
 
@@ -48,6 +49,17 @@ CogPlan parseCogPlan(const std::string& name) {
   if (name == "static") return CogPlan::Static;
   if (name == "zmp") return CogPlan::Zmp;
   throw InvalidArgument("unknown COG plan '" + name + "' (choose static or zmp)");
+}
+
+const char* toString(ServoFeedforward f) {
+  return f == ServoFeedforward::None ? "none" : (f == ServoFeedforward::Gravity ? "gravity" : "dynamics");
+}
+
+ServoFeedforward parseServoFeedforward(const std::string& name) {
+  if (name == "none") return ServoFeedforward::None;
+  if (name == "gravity") return ServoFeedforward::Gravity;
+  if (name == "dynamics") return ServoFeedforward::Dynamics;
+  throw InvalidArgument("unknown servo feed-forward '" + name + "' (choose none, gravity or dynamics)");
 }
 
 WalkSettings WalkSettings::forRobot(const RobotDescription& robot) {
@@ -156,6 +168,29 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   torque_ = Eigen::VectorXd::Zero(n);
   torque_limit_ = robot_.torqueLimits(model_);
   forces_ = Eigen::VectorXd::Zero(4);
+  feedforward_ = Eigen::VectorXd::Zero(n);
+  if (settings_.control == ControlMode::Servo && settings_.servo_feedforward != ServoFeedforward::None) {
+    const int nv = model_.velocityCount();
+    ff_h_ = Eigen::VectorXd::Zero(nv);
+    ff_a_ = Eigen::VectorXd::Zero(nv);
+    ff_M_ = Eigen::MatrixXd::Zero(nv, nv);
+    ff_data_ = std::make_unique<Data>(model_);
+    ff_solver_ = std::make_unique<ContactConsistentTorques>(n, 4);
+  }
+}
+
+void WalkSimulation::computeFeedforward(const Eigen::VectorXd& qdot_command) {
+  const int n = model_.jointCount();
+  mujoco_->readVelocity(v_);
+  ff_a_.setZero();
+  if (settings_.servo_feedforward == ServoFeedforward::Dynamics)
+    ff_a_.head(n) = (qdot_command - qdot_desired_) * settings_.control_rate;
+  massMatrix(model_, *ff_data_, q_, ff_M_);
+  ff_M_.diagonal().head(n).array() += robot_.servo.armature;  // the scene's rotor inertia
+  nonlinearEffects(model_, *ff_data_, q_, v_, ff_h_);
+  // Mistry et al. 2010 (SPEC §10): the torques of M a + h in the contact-free directions of
+  // the stance feet this tick's solve held.
+  feedforward_ = ff_solver_->solve(ff_M_, ff_h_, velocity_controller_->stanceJacobian(), ff_a_).tau;
 }
 
 WalkSimulation::~WalkSimulation() = default;
@@ -194,7 +229,7 @@ void WalkSimulation::servo(const Eigen::VectorXd& q_desired, const Eigen::Vector
   const int n = model_.jointCount();
   mujoco_->readConfiguration(q_);
   mujoco_->readVelocity(v_);
-  torque_ = robot_.servo.kp * (q_desired - q_.joints) + robot_.servo.kd * (qdot_desired - v_.head(n));
+  torque_ = feedforward_ + robot_.servo.kp * (q_desired - q_.joints) + robot_.servo.kd * (qdot_desired - v_.head(n));
   send(sample);
 }
 
@@ -342,6 +377,7 @@ bool WalkSimulation::tick() {
     driveTorques(solution, s);
   } else {
     const BalanceResult& result = controller_->solve(refs);
+    if (ff_solver_) computeFeedforward(result.joint_qdot);
     q_desired_ += dt * result.joint_qdot;
     qdot_desired_ = result.joint_qdot;
     record(refs, result, s);

@@ -65,5 +65,6 @@ add_test(NAME cli.sweep_tiny
 set_tests_properties(cli.sweep_tiny PROPERTIES TIMEOUT 300)
 legik_cli_error(sweep_bad_controller "unknown controller 'bogus'" sweep --controllers bogus --out ${_out})
 legik_cli_error(sweep_bad_threads "--threads must be >= 0" sweep --threads -1 --out ${_out})
+legik_cli_error(bad_feedforward "unknown servo feed-forward 'bogus'" walk --feedforward bogus --out ${_out})
 legik_cli_error(bad_cog_plan "unknown COG plan 'bogus'" walk --cog-plan bogus --out ${_out})
 legik_cli_error(bad_swing_fraction "swing_fraction must be in" walk --swing-fraction 1.5 --out ${_out})

@@ -35,7 +35,7 @@ FootPositions littleDogFeet() {
 template <class Cog>
 Eigen::Vector2d zmpByFiniteDifferences(const Cog& cog, double t) {
   const Eigen::Vector2d c0 = cog(t - kFdStep), c1 = cog(t), c2 = cog(t + kFdStep);
-  return c1 - (kHeight / kGravity) * (c2 - 2.0 * c1 + c0) / (kFdStep * kFdStep);
+  return c1 - (kHeight / kCartTableGravity) * (c2 - 2.0 * c1 + c0) / (kFdStep * kFdStep);
 }
 
 // Margin of p in the convex quadrilateral of four feet, FL, FR, HL, HR: its edges FL→HL→HR→FR

@@ -24,7 +24,7 @@
 
 namespace legik {
 
-inline constexpr double kGravity = 9.81;  // m/s², the cart-table model's g
+inline constexpr double kCartTableGravity = 9.81;  // m/s², the cart-table model's g
 
 class ZmpPreview {
  public:

@@ -39,6 +39,15 @@ enum class ControlMode { Servo, Torque };
 // robot stands at after settling.
 enum class CogPlan { Static, Zmp };
 const char* toString(CogPlan plan);
+
+// Servo mode: a feed-forward torque added to the joint PD servos, τ = τ_ff + K(q_d − q) + B(q̇_d − q̇).
+// Gravity: the contact-consistent torques holding the measured state against h(q, v) (a = 0);
+// Dynamics: the same with the commanded joint accelerations, a = [q̈_d ; 0], q̈_d the change of
+// the commanded q̇ over one control period. None: the paper's servos.
+enum class ServoFeedforward { None, Gravity, Dynamics };
+const char* toString(ServoFeedforward f);
+// "none" | "gravity" | "dynamics"; InvalidArgument naming the text otherwise.
+ServoFeedforward parseServoFeedforward(const std::string& name);
 // "static" | "zmp"; InvalidArgument naming the text otherwise.
 CogPlan parseCogPlan(const std::string& name);
 
@@ -56,6 +65,7 @@ struct WalkSettings {
   GaitParameters gait;             // from the description's defaults unless changed
   // Zmp with gait.zmp_height = 0: z_c is the COG's height above the feet after settling.
   CogPlan cog_plan = CogPlan::Static;
+  ServoFeedforward servo_feedforward = ServoFeedforward::None;
   double physics_dt = 0.001;       // s
   double control_rate = 500.0;     // Hz; a multiple of the physics rate's divisor
   double settle_time = 0.5;        // s of standing before the gait starts
@@ -99,6 +109,8 @@ class WalkSimulation {
 
  private:
   void servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample);
+  // Servo mode: feedforward_ for the new command (ServoFeedforward), from the measured state.
+  void computeFeedforward(const Eigen::VectorXd& qdot_command);
   // Torque mode: the inverse-dynamics torques (plus the joint damping) of the solve just made.
   void driveTorques(const ContactTorques& solution, WalkSample& sample);
   // torque_ clamped into the limits to the motors, the pushes, the physics substeps.
@@ -119,6 +131,11 @@ class WalkSimulation {
   std::unique_ptr<CrawlGait> gait_;
   Configuration q_;
   Eigen::VectorXd v_, q_desired_, qdot_desired_, torque_, torque_limit_, forces_;
+  // Servo feed-forward: its torques (zero when off and while settling) and workspace.
+  Eigen::VectorXd feedforward_, ff_h_, ff_a_;
+  Eigen::MatrixXd ff_M_;
+  std::unique_ptr<Data> ff_data_;
+  std::unique_ptr<ContactConsistentTorques> ff_solver_;
   int substeps_ = 2;
   double t_ = 0.0, end_time_ = 0.0, cog_height_ = 0.0, nominal_height_ = 0.0;
   std::array<bool, 4> in_contact_{true, true, true, true};  // confirmed stance

@@ -48,7 +48,7 @@ Hermite fadeBasis(double s) {
 CogTrajectory::CogTrajectory(const GaitSchedule& schedule, const Eigen::Vector2d& start)
     : schedule_(schedule), holds_(schedule.quarterCount() + 2, start) {
   if (dynamic()) {
-    const double omega = std::sqrt(kGravity / schedule_.parameters().zmp_height);
+    const double omega = std::sqrt(kCartTableGravity / schedule_.parameters().zmp_height);
     start_time_ = -4.0 / omega;
     zmp_ = ZmpPreview(schedule_.parameters().zmp_height, start_time_, schedule_.endTime(), kZmpStep);
     reference_.assign(zmp_.sampleCount(), start);

@@ -24,7 +24,7 @@ SpanWeights spanWeights(double x) {
 }  // namespace
 
 ZmpPreview::ZmpPreview(double height, double start_time, double end_time, double step)
-    : omega_(std::sqrt(kGravity / height)), start_(start_time), step_(step) {
+    : omega_(std::sqrt(kCartTableGravity / height)), start_(start_time), step_(step) {
   const int n = static_cast<int>(std::ceil(std::max(end_time - start_time, 0.0) / step)) + 2;
   p_.assign(n, Eigen::Vector2d::Zero());
   f_ = p_;
