@@ -1,6 +1,7 @@
 #include "legik/locomotion/crawl_gait.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -39,7 +40,7 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet,
   }
   cog_.requireMargin(0, nominal_);  // validation: the walk itself only degrades
   degradation_.smallest_margin = params.stability_margin;
-  replan(-1.0, feet);
+  replan(-std::numeric_limits<double>::infinity(), feet);  // before the walk
   last_phase_ = -1;
 }
 
@@ -73,7 +74,7 @@ void CrawlGait::replan(double t, const FootPositions& measured_feet) {
     scratch_[from] = measured_feet;
   }
   predictFrom(from);
-  const double margin = cog_.plan(from, scratch_);
+  const double margin = cog_.plan(from, scratch_, t);
   if (margin < schedule_.parameters().stability_margin) {
     ++degradation_.reduced_margins;
     degradation_.smallest_margin = std::min(degradation_.smallest_margin, margin);
