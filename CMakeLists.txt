@@ -81,7 +81,7 @@ install(FILES ${LEGIK_GENERATED_INCLUDE_DIR}/legik/config.hpp DESTINATION ${CMAK
 # The data the legik command finds relative to itself (apps/data_directory.cpp).
 set(LEGIK_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/legik)
 install(DIRECTORY robots DESTINATION ${LEGIK_INSTALL_DATA_DIR})
-install(PROGRAMS scripts/plot_walk.py scripts/plot_robustness.py DESTINATION ${LEGIK_INSTALL_DATA_DIR}/scripts)
+install(PROGRAMS scripts/plot_walk.py scripts/plot_robustness.py scripts/plot_terrain.py DESTINATION ${LEGIK_INSTALL_DATA_DIR}/scripts)
 
 # ---------------------------------------------------------------- legik::sim (MuJoCo) and the CLI
 if(LEGIK_BUILD_SIM)

@@ -24,6 +24,7 @@ void addMjcfCommand(CLI::App& app);
 void addWalkCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
 void addRobustnessCommand(CLI::App& app);
+void addTerrainCommand(CLI::App& app);
 
 // Renders a walk with `settings` offscreen into an MP4 (and a still PNG beside it).
 void renderVideo(const RobotDescription& robot, const sim::WalkSettings& settings, const std::string& path);

@@ -49,6 +49,7 @@ void addCompareCommand(CLI::App& app) {
     sim::writeSummaryJson(o->out + "/summary.json", runs);
     sim::printTable(std::cout, runs);
     if (o->figures) plotFigures(o->out);
+    if (o->figures && !o->terrain.empty()) plotFigures(o->out, "plot_terrain.py");
     std::cout << "wrote " << o->out << "/{method1,method2,method3,adaptive_method3,method2_joint_columns,method3_lambda0.01,method3_lambda0.1}.csv, "
               << o->out << "/summary.json\n";
     for (const sim::WalkMetrics& m : runs)

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   legik::cli::addWalkCommand(app);
   legik::cli::addCompareCommand(app);
   legik::cli::addRobustnessCommand(app);
+  legik::cli::addTerrainCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

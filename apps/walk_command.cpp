@@ -23,12 +23,15 @@ void addWalkCommand(CLI::App& app) {
     std::filesystem::create_directories(o->out);
     std::cout << "legik walk: " << robot.name << ", " << toString(method) << ", " << toString(settings.control)
               << " control, " << settings.gait.cycles
-              << " cycles of " << settings.gait.period << " s, stride " << settings.gait.stride << " m\n";
+              << " cycles of " << settings.gait.period << " s, stride " << settings.gait.stride << " m";
+    if (!o->terrain.empty()) std::cout << ", terrain " << o->terrain << (o->map_error > 0 ? ", map error " + std::to_string(o->map_error) + " m" : "");
+    std::cout << "\n";
     const sim::WalkMetrics m = runAndSave(robot, settings, *o, toString(method));
     sim::writeSummaryJson(o->out + "/summary.json", {m});
     sim::printTable(std::cout, {m});
     if (!video->empty()) renderVideo(robot, settings, *video);
     if (o->figures) plotFigures(o->out);
+    if (o->figures && !o->terrain.empty()) plotFigures(o->out, "plot_terrain.py");
     std::cout << "wrote " << o->out << "/" << toString(method) << ".csv, " << o->out << "/summary.json\n";
     if (m.fell) throw InvalidArgument("the robot fell");
   });

@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
 #include "legik/error.hpp"
 #include "legik/sim/leg_reach.hpp"
 #include "legik/sim/walk_output.hpp"
+#include "legik/urdf/terrain_file.hpp"
 
 namespace legik::cli {
 
@@ -27,7 +29,15 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--lambda", o.lambda, "Damping λ of methods 2 and 3")->capture_default_str();
   cmd.add_option("--lambda-max", o.lambda_max, "Adaptive method 3: λ at a singular J_A")->capture_default_str();
   cmd.add_option("--epsilon", o.epsilon, "Adaptive method 3: σ_min(J_A) below which damping starts")->capture_default_str();
-  cmd.add_option("--cycles", o.cycles, "Gait cycles to walk")->capture_default_str();
+  cmd.add_option("--cycles", o.cycles, "Gait cycles to walk (default 3, or what crosses the --terrain board)")
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.cycles_given = true; });
+  cmd.add_option("--terrain", o.terrain,
+                 "Walk over a terrain: a board (flat, slope, steps, rocks, barrier, gap, mesa) or a .terrain.json file");
+  cmd.add_option("--seed", o.seed, "Seed of the rocks board (and of the --map-error bumps)")->capture_default_str();
+  cmd.add_option("--map-error", o.map_error, "Unmodelled bumps of up to +-E m in the physics only (needs --terrain)")
+      ->capture_default_str();
+  cmd.add_option("--clearance", o.clearance, "Swing clearance over the terrain [m] (default 0.01)");
   cmd.add_option("--period", o.period, "Seconds per gait cycle (default: the robot's, 6 for LittleDog)");
   cmd.add_option("--stride", o.stride, "Forward step of each foot per cycle [m] (default: the robot's)");
   cmd.add_option("--lift", o.lift, "Swing foot lift [m] (default: the robot's)");
@@ -89,6 +99,23 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   s.controller.lambda_max = o.lambda_max;
   s.controller.epsilon = o.epsilon;
   s.gait.cycles = o.cycles;
+  if (!o.terrain.empty()) {
+    const Board board = loadTerrain(o.terrain, o.seed);
+    s.terrain = std::make_shared<const HeightMap>(board.map);
+    // Enough cycles to cross the board, unless given.
+    if (!o.cycles_given) s.gait.cycles = std::max(1, static_cast<int>(std::ceil(board.length / (o.stride ? *o.stride : s.gait.stride) - 1e-9)));
+    if (!std::isfinite(o.map_error) || o.map_error < 0 || o.map_error > 0.05)
+      throw InvalidArgument("--map-error must be in [0, 0.05] m, got " + std::to_string(o.map_error));
+    s.map_error = o.map_error;
+    s.map_error_seed = o.seed;
+    if (o.clearance) {
+      if (!std::isfinite(*o.clearance) || *o.clearance < 0 || *o.clearance > 0.1)
+        throw InvalidArgument("--clearance must be in [0, 0.1] m, got " + std::to_string(*o.clearance));
+      s.terrain_clearance = *o.clearance;
+    }
+  } else if (o.map_error != 0.0) {
+    throw InvalidArgument("--map-error needs --terrain");
+  }
   // Options given override the robot's values; validate() below rejects NaN and the like.
   if (o.period) s.gait.period = *o.period;
   if (o.stride) s.gait.stride = *o.stride;
@@ -111,6 +138,19 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   return s;
 }
 
+Board loadTerrain(const std::string& name, unsigned seed) {
+  for (const std::string& known : boardNames())
+    if (name == known) return makeBoard(name, seed);
+  if (!std::filesystem::exists(name))
+    return makeBoard(name, seed);  // not a file either: the unknown-board error lists the boards
+  TerrainFile file = loadTerrainFile(name);
+  Board b;
+  b.name = name;
+  b.map = std::move(file.map);
+  b.length = b.map.origin().x() + (b.map.cols() - 1) * b.map.resolution();
+  return b;
+}
+
 sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettings& settings, const WalkOptions& o,
                             const std::string& name) {
   sim::WalkSimulation walk(robot, settings);
@@ -122,6 +162,17 @@ sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettin
   std::vector<std::string> joints;
   for (int j = 0; j < walk.model().jointCount(); ++j) joints.push_back(walk.model().jointName(j));
   sim::writeCsv(o.out + "/" + name + ".csv", walk.log(), joints);
+  if (settings.terrain) {  // for scripts/plot_terrain.py: the planner's map and the planned footholds
+    std::ofstream(o.out + "/terrain.json") << terrainFileText(settings.terrain->empty() ? HeightMap(0.005, {-0.4, -0.3}, 2, 2, {0, 0, 0, 0}) : *settings.terrain);
+    std::ofstream footholds(o.out + "/" + name + "_footholds.csv");
+    footholds << "quarter,leg,x,y,z,apex\n";
+    const CrawlGait& gait = walk.gait();
+    for (int n = 0; n < gait.schedule().quarterCount(); ++n) {
+      const Eigen::Vector3d& f = gait.nominalTarget(n);
+      footholds << n << "," << gait.schedule().swingLeg(n) << "," << f.x() << "," << f.y() << "," << f.z() << ","
+                << gait.swing(n).apex() << "\n";
+    }
+  }
   return m;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "legik/sim/walk_simulation.hpp"
+#include "legik/terrain/boards.hpp"
 
 namespace legik::cli {
 
@@ -19,6 +20,7 @@ struct WalkOptions {
   double lambda_max = 0.05;
   double epsilon = 0.05;
   int cycles = 3;
+  bool cycles_given = false;  // --cycles on the command line (else a terrain board sets them)
   // Unset: the robot description's value.
   std::optional<double> period, stride, lift, margin;
   std::vector<std::string> pushes;          // "T,FX,FY,DURATION" each
@@ -26,6 +28,11 @@ struct WalkOptions {
   std::optional<double> joint_damping;       // torque mode: N·m·s/rad around the planned velocity
   std::string method2_swing = "floating_base";  // floating_base | joint_columns
   std::string posture = "compensated";       // compensated | literal
+  // Terrain: a built-in board's name or a *.terrain.json file; empty: the flat floor of old.
+  std::string terrain;
+  unsigned seed = 1;              // the rocks board's
+  double map_error = 0.0;         // m, unmodelled bumps in the physics only
+  std::optional<double> clearance;  // m, swing clearance over the ground
   std::string out = "out";
   bool figures = true;
   bool physics_floor = true;
@@ -37,6 +44,9 @@ BalanceMethod parseMethod(const std::string& name);
 sim::Push parsePush(const std::string& text);
 // The settings for a run of `method`; validates everything (InvalidArgument on bad values).
 sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method);
+// A board by name or a terrain file by path: the map and the forward length that crosses it
+// (a file's: the grid's far x edge). InvalidArgument / ModelError naming the text otherwise.
+Board loadTerrain(const std::string& name_or_file, unsigned seed);
 // Runs a walk, measures the physics floor, writes <out>/<name>.csv; returns the metrics.
 sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettings& settings, const WalkOptions& o,
                             const std::string& name);

@@ -129,8 +129,24 @@ std::string generateMjcf(const Model& model, const RobotDescription& robot, cons
     << "  <visual><global offwidth=\"1280\" offheight=\"720\"/><quality shadowsize=\"2048\"/></visual>\n"
     << "  <asset>\n"
     << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.82 0.84 0.86\" rgb2=\"0.68 0.7 0.73\" width=\"512\" height=\"512\"/>\n"
-    << "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0.1\"/>\n"
-    << "  </asset>\n"
+    << "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0.1\"/>\n";
+  const HeightMap* terrain = options.terrain && !options.terrain->empty() ? options.terrain : nullptr;
+  // MuJoCo's height field: centred on its geom, ±size[0] × ±size[1], elevation pos.z + data·size[2]
+  // with data in [0, 1] (filled after compiling), a base size[3] below.
+  double lowest = 0.0, span = 0.0;
+  Eigen::Vector2d half = Eigen::Vector2d::Zero(), centre = Eigen::Vector2d::Zero();
+  if (terrain) {
+    lowest = terrain->minHeight();
+    span = std::max(terrain->maxHeight() - lowest, 1e-4);  // MuJoCo needs a positive elevation range
+    half = 0.5 * terrain->resolution() * Eigen::Vector2d(terrain->cols() - 1, terrain->rows() - 1);
+    centre = terrain->origin() + half;
+    o << "    <texture name=\"terrain\" type=\"2d\" builtin=\"checker\" rgb1=\"0.62 0.55 0.45\" rgb2=\"0.52 0.46 0.38\" width=\"512\" height=\"512\"/>\n"
+      << "    <material name=\"terrain\" texture=\"terrain\" texrepeat=\"16 16\" texuniform=\"true\"/>\n"
+      << "    <hfield name=\"terrain\" nrow=\"" << terrain->rows() << "\" ncol=\"" << terrain->cols() << "\" size=\""
+      << num(half.x()) << " " << num(half.y()) << " " << num(span) << " 0.02\"/>\n";
+  }
+  const double terrain_friction = options.terrain_friction > 0 ? options.terrain_friction : friction;
+  o << "  </asset>\n"
     << "  <default>\n"
     << "    <geom contype=\"0\" conaffinity=\"0\"/>\n"
     << "    <default class=\"visual\"><geom group=\"1\" rgba=\"0.85 0.55 0.2 1\" mass=\"0\"/></default>\n"
@@ -140,8 +156,13 @@ std::string generateMjcf(const Model& model, const RobotDescription& robot, cons
     << "  </default>\n"
     << "  <worldbody>\n"
     << "    <light name=\"sun\" pos=\"0 -1 3\" dir=\"0 0.3 -1\" directional=\"true\"/>\n"
-    << "    <geom name=\"floor\" type=\"plane\" size=\"10 10 0.1\" material=\"grid\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\""
-    << num(friction) << " 0.005 0.0001\"/>\n";
+    << "    <geom name=\"floor\" type=\"plane\" size=\"10 10 0.1\" pos=\"0 0 " << num(std::min(0.0, lowest))
+    << "\" material=\"grid\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\"" << num(friction)
+    << " 0.005 0.0001\"/>\n";
+  if (terrain)
+    o << "    <geom name=\"terrain\" type=\"hfield\" hfield=\"terrain\" pos=\"" << num(centre.x()) << " " << num(centre.y())
+      << " " << num(lowest) << "\" material=\"terrain\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\""
+      << num(terrain_friction) << " 0.005 0.0001\"/>\n";
   w.body(0, 0);
   o << "  </worldbody>\n  <actuator>\n";
   const Eigen::VectorXd limits = robot.torqueLimits(model);

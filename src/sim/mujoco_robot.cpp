@@ -1,6 +1,7 @@
 #include "legik/sim/mujoco_robot.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -154,6 +155,20 @@ void MujocoRobot::footNormalForces(Eigen::Ref<Eigen::VectorXd> forces) const {
       forces[leg] += std::abs(f[0]);
     }
   }
+}
+
+void MujocoRobot::fillHeightField(const HeightMap& map) const {
+  const int id = mj_name2id(m_, mjOBJ_HFIELD, "terrain");
+  if (id < 0) throw ModelError("MuJoCo scene: no height field 'terrain' to fill");
+  if (m_->hfield_nrow[id] != map.rows() || m_->hfield_ncol[id] != map.cols())
+    throw ModelError("MuJoCo scene: height field 'terrain' is " + std::to_string(m_->hfield_nrow[id]) + " x " +
+                     std::to_string(m_->hfield_ncol[id]) + ", the map " + std::to_string(map.rows()) + " x " +
+                     std::to_string(map.cols()));
+  const double lowest = map.minHeight(), span = m_->hfield_size[4 * id + 2];
+  float* data = m_->hfield_data + m_->hfield_adr[id];
+  for (int i = 0; i < map.rows(); ++i)
+    for (int j = 0; j < map.cols(); ++j)
+      data[i * map.cols() + j] = static_cast<float>(std::clamp((map.at(i, j) - lowest) / span, 0.0, 1.0));
 }
 
 }  // namespace legik::sim

@@ -1,5 +1,6 @@
 #include "legik/sim/walk_output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -100,6 +101,9 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"gait_reduced_margins", m.gait_reduced_margins},
                  {"gait_rejected_measurements", m.gait_rejected_measurements},
                  {"gait_smallest_margin_m", m.gait_smallest_margin},
+                 {"min_swing_clearance_m", m.min_swing_clearance},
+                 {"min_planned_swing_clearance_m", m.min_planned_swing_clearance},
+                 {"early_touchdowns", m.early_touchdowns},
                  {"end", m.end},
                  {"legs", m.leg_names},
                  {"knee_joints", m.knee_joints},
@@ -145,6 +149,11 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
       {"stance ticks unloaded [%]", [&](const WalkMetrics& m) { return fixed(100 * m.stance_contact_lost, 2); }},
       {"final stance / height error [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.final_stance_error, 1) + " / " + fixed(1e3 * m.final_height_error, 1); }},
       {"gait margin reductions / min [mm]", [&](const WalkMetrics& m) { return std::to_string(m.gait_reduced_margins) + " / " + fixed(1e3 * m.gait_smallest_margin, 1); }},
+      {"min clearance real / plan [mm]", [&](const WalkMetrics& m) {
+         return std::isnan(m.min_swing_clearance) ? std::string("-")
+                                                  : fixed(1e3 * m.min_swing_clearance, 1) + " / " + fixed(1e3 * m.min_planned_swing_clearance, 1);
+       }},
+      {"early touch-downs", [](const WalkMetrics& m) { return std::to_string(m.early_touchdowns); }},
       {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},
       {"wall / physics floor", [&](const WalkMetrics& m) { return m.floor_ratio > 0 ? fixed(m.floor_ratio, 2) : std::string("-"); }},
   };

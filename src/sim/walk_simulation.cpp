@@ -1,5 +1,6 @@
 #include "legik/sim/walk_simulation.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +11,8 @@
 #include "legik/error.hpp"
 #include "legik/model/kinematics.hpp"
 #include "legik/locomotion/support_polygon.hpp"
+#include "legik/terrain/boards.hpp"
+#include "legik/terrain/swing_clearance.hpp"
 
 namespace legik::sim {
 
@@ -124,7 +127,13 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   SceneOptions scene;
   scene.timestep = settings_.physics_dt;
   scene.floor_friction = settings_.floor_friction;
+  if (settings_.terrain)
+    physics_terrain_ = settings_.map_error > 0 ? withBumps(*settings_.terrain, settings_.map_error, settings_.map_error_seed)
+                                               : *settings_.terrain;
+  scene.terrain = &physics_terrain_;
+  scene.terrain_friction = settings_.terrain_friction;
   mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
+  if (!physics_terrain_.empty()) mujoco_->fillHeightField(physics_terrain_);
   if (settings_.control == ControlMode::Servo) {
     velocity_controller_ = std::make_unique<QuadrupedController>(model_, feet_, settings_.controller, settings_.gains);
     controller_ = velocity_controller_.get();
@@ -230,7 +239,15 @@ void WalkSimulation::settle() {
   controller_->setConfiguration(q_);
   FootPositions feet;
   for (int leg = 0; leg < 4; ++leg) feet[leg] = controller_->footPosition(leg);
-  gait_ = std::make_unique<CrawlGait>(settings_.gait, feet, controller_->cog().head<2>());
+  if (settings_.terrain) {
+    GaitTerrain terrain;
+    terrain.map = *settings_.terrain;
+    terrain.swing.clearance = settings_.terrain_clearance;
+    terrain.swing.foot_radius = robot_.foot_radius;
+    gait_ = std::make_unique<CrawlGait>(settings_.gait, feet, controller_->cog().head<2>(), terrain);
+  } else {
+    gait_ = std::make_unique<CrawlGait>(settings_.gait, feet, controller_->cog().head<2>());
+  }
   cog_height_ = controller_->cog().z();
   end_time_ = gait_->schedule().endTime() + 0.5;
   t_ = 0.0;
@@ -276,6 +293,20 @@ bool WalkSimulation::tick() {
   refs.stance = phase.stance;
   refs.swing_leg = phase.kind == PhaseKind::Swing ? phase.swing_leg : -1;
   if (refs.swing_leg >= 0) refs.swing = gait_->foot(refs.swing_leg, t_);
+  // Terrain: a foot that meets the ground in the second half of its swing (a map too low, an
+  // edge) has landed: it stands from then on instead of being pressed along the rest of its path.
+  if (gait_->onTerrain()) {
+    if (refs.swing_leg < 0 || refs.swing_leg != early_leg_) early_leg_ = -1;
+    if (refs.swing_leg >= 0 && early_leg_ < 0 && phase.progress > 0.5 &&
+        forces_[refs.swing_leg] >= settings_.touchdown_force) {
+      early_leg_ = refs.swing_leg;
+      ++early_touchdowns_;
+    }
+    if (early_leg_ >= 0) {
+      refs.stance[early_leg_] = true;
+      refs.swing_leg = -1;
+    }
+  }
   // A swing that ended without touching down: the leg stays unconstrained and keeps
   // descending slowly until its contact force confirms the touch-down (or the next swing).
   if (previous_swing_ >= 0 && refs.swing_leg != previous_swing_ && forces_[previous_swing_] < settings_.touchdown_force) {
@@ -296,8 +327,12 @@ bool WalkSimulation::tick() {
   }
   refs.cog = gait_->cog(t_);
   refs.cog_height = cog_height_;
+  if (gait_->onTerrain()) {  // the body follows the ground the feet stand on
+    refs.cog_height += gait_->cogHeightOffset(t_);
+    refs.base_orientation = Eigen::AngleAxisd(gait_->basePitch(t_), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  }
   const bool lift_off = phase.kind == PhaseKind::Swing && phase.swing_leg != previous_swing_;
-  if (phase.kind == PhaseKind::Swing) {
+  if (phase.kind == PhaseKind::Swing && refs.swing_leg == phase.swing_leg) {
     // The swing spline starts at the planned foothold; the foot's sphere has rolled a little
     // since. Blending the measured offset out with a minimum-jerk profile makes the swing
     // task start exactly where the foot is, so (24) asks for no jump at the 4→3 switch.
@@ -308,7 +343,7 @@ bool WalkSimulation::tick() {
     refs.swing.velocity -= (blend.first / duration) * swing_offset_;
     refs.swing.acceleration -= (blend.second / (duration * duration)) * swing_offset_;
   }
-  previous_swing_ = phase.kind == PhaseKind::Swing ? phase.swing_leg : -1;
+  previous_swing_ = phase.kind == PhaseKind::Swing && early_leg_ < 0 ? phase.swing_leg : -1;
 
   const bool distortion = settings_.distortion_every > 0 && ticks_++ % settings_.distortion_every == 0;
   controller_->setComputeDistortion(distortion);
@@ -394,9 +429,38 @@ WalkMetrics WalkSimulation::run() {
     metrics.end = end;
   }
   metrics.planned_distance = gait_->plannedForwardDistance(settings_.gait.cycles);
+  if (gait_->onTerrain()) terrainMetrics(metrics);
   metrics.wall_time = wall;
   metrics.real_time_factor = (settings_.settle_time + t_) / wall;
   return metrics;
+}
+
+void WalkSimulation::terrainMetrics(WalkMetrics& m) const {
+  // Swing samples more than this far (xy) from their swing's lift-off and touch-down points:
+  // nearer, the foot is leaving or reaching the ground, and its clearance is ~0 by design.
+  constexpr double kNearFoothold = 0.02;
+  const double r = robot_.foot_radius;
+  double actual = std::numeric_limits<double>::infinity(), planned = actual;
+  for (size_t a = 0; a < log_.size();) {
+    const int leg = log_[a].swing_leg;
+    size_t b = a + 1;
+    while (b < log_.size() && log_[b].swing_leg == leg && !log_[b].lift_off) ++b;
+    if (leg >= 0) {
+      const Eigen::Vector2d up = log_[a].foot[leg].head<2>(), down = log_[b - 1].foot[leg].head<2>();
+      for (size_t k = a; k < b; ++k) {
+        const Eigen::Vector3d& f = log_[k].foot[leg];
+        if ((f.head<2>() - up).norm() > kNearFoothold && (f.head<2>() - down).norm() > kNearFoothold)
+          actual = std::min(actual, footClearance(physics_terrain_, f, r));
+        const Eigen::Vector3d& d = log_[k].foot_desired[leg];
+        if ((d.head<2>() - up).norm() > kNearFoothold && (d.head<2>() - down).norm() > kNearFoothold)
+          planned = std::min(planned, footClearance(physics_terrain_, d, r));
+      }
+    }
+    a = b;
+  }
+  m.early_touchdowns = early_touchdowns_;
+  if (std::isfinite(actual)) m.min_swing_clearance = actual;
+  if (std::isfinite(planned)) m.min_planned_swing_clearance = planned;
 }
 
 double WalkSimulation::replayTorques() const {

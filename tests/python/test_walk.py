@@ -1,6 +1,7 @@
 """legik.walk from Python against `legik walk` (the walk is deterministic), its time series,
 and the GIL being released while it runs."""
 import json
+import math
 import subprocess
 import threading
 import time
@@ -27,6 +28,8 @@ SUMMARY_KEYS = {
     "stance_contact_lost": "stance_contact_lost", "final_stance_error": "final_stance_error",
     "final_height_error": "final_height_error", "gait_reduced_margins": "gait_reduced_margins",
     "gait_rejected_measurements": "gait_rejected_measurements", "gait_smallest_margin_m": "gait_smallest_margin",
+    "min_swing_clearance_m": "min_swing_clearance", "min_planned_swing_clearance_m": "min_planned_swing_clearance",
+    "early_touchdowns": "early_touchdowns",
     "end": "end", "legs": "leg_names", "knee_joints": "knee_joints",
 }
 TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
@@ -45,7 +48,10 @@ def test_same_metrics_as_the_command_line(walked, cli, tmp_path):
     assert set(summary) == set(SUMMARY_KEYS) | TIMINGS  # a new summary field needs a line above
     # Same library code, same inputs, deterministic MuJoCo, doubles written to round-trip: equal.
     for key, field in SUMMARY_KEYS.items():
-        assert walked[field] == summary[key], key
+        if summary[key] is None:  # NaN (e.g. a terrain metric on the flat floor) is null in JSON
+            assert math.isnan(walked[field]), key
+        else:
+            assert walked[field] == summary[key], key
     assert walked["wall_time"] > 0 and walked["physics_floor_time"] == 0  # physics_floor=False by default
 
 

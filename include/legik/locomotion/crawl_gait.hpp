@@ -8,6 +8,14 @@
 // measured lift-off point instead made LittleDog's stance widen by 3 mm per foot and cycle,
 // until it fell after 8–12 cycles). The COG plan uses the measured stance feet.
 //
+// On terrain (GaitTerrain, optional; without one the floor is flat and the gait is exactly the
+// flat one): each nominal foothold is moved to the nearest flat, reachable point of the map
+// that keeps the COG margin of the support triangle it completes (chooseFoothold), at the map's
+// height; swings are step-overs whose apex clears the ground between footholds (stepOverApex);
+// and the body follows the ground: cogHeightOffset(t) raises the COG height by the planned
+// feet's mean height, basePitch(t) tilts the base to the planned feet's fore-aft slope, both
+// held in swings and moved by minimum-jerk splines in the shifts, like the COG.
+//
 // Use from a controller (500 Hz):
 //   CrawlGait gait(params, measured_feet);            // plans the whole walk; allocates
 //   each tick:  gait.update(t, measured_feet);         // re-plans at phase boundaries only
@@ -28,6 +36,9 @@
 #include "legik/locomotion/gait_schedule.hpp"
 #include "legik/locomotion/quintic_spline.hpp"
 #include "legik/locomotion/swing_trajectory.hpp"
+#include "legik/terrain/foothold_chooser.hpp"
+#include "legik/terrain/height_map.hpp"
+#include "legik/terrain/swing_clearance.hpp"
 
 namespace legik {
 
@@ -38,6 +49,14 @@ struct GaitDegradation {
   double smallest_margin = 0.0;   // m, smallest COG margin planned (the parameter's if none reduced)
 };
 
+// The ground the gait plans on. `swing.min_lift` is replaced by the gait's lift_height.
+struct GaitTerrain {
+  HeightMap map;
+  FootholdOptions footholds;
+  SwingClearance swing;
+  double max_pitch = 0.35;  // rad, the base pitch the gait may ask for (|·|)
+};
+
 class CrawlGait {
  public:
   // `feet`: world positions of the four feet at t ≤ 0, indexed by leg;
@@ -45,6 +64,13 @@ class CrawlGait {
   // bad parameters, non-finite input, or a support triangle too small for the margin.
   CrawlGait(const GaitParameters& params, const FootPositions& feet);
   CrawlGait(const GaitParameters& params, const FootPositions& feet, const Eigen::Vector2d& cog_start);
+  // On terrain: `feet` stand on the map at t ≤ 0. Throws InvalidArgument naming the leg and
+  // quarter when no foothold near a nominal one qualifies.
+  CrawlGait(const GaitParameters& params, const FootPositions& feet, const Eigen::Vector2d& cog_start,
+            const GaitTerrain& terrain);
+
+  bool onTerrain() const { return on_terrain_; }
+  const GaitTerrain& terrain() const { return terrain_; }
 
   const GaitParameters& parameters() const { return schedule_.parameters(); }
   const GaitSchedule& schedule() const { return schedule_; }
@@ -84,20 +110,38 @@ class CrawlGait {
   Eigen::Vector3d target(int quarter) const { return feet_[quarter + 1][schedule_.swingLeg(quarter)]; }
   // COG hold point during the swing of quarter n (−1: start, Q: final stand point).
   const Eigen::Vector2d& cogHold(int quarter) const { return cog_.holdPoint(quarter); }
+  // The nominal (chosen) foothold of the swing of quarter n: what the walk plans to land on.
+  const Eigen::Vector3d& nominalTarget(int quarter) const { return nominal_[quarter + 1][schedule_.swingLeg(quarter)]; }
+  // Terrain following (0 on flat ground): COG height above its height at t ≤ 0 (m), and the
+  // base pitch about y (rad, positive = nose down, as a rotation about +y), C² in t.
+  double cogHeightOffset(double t) const { return posture(height_, t); }
+  double basePitch(double t) const { return posture(pitch_, t); }
 
   // Contact-switch times of the first `cycles` cycles (allocates) and the forward distance.
   std::vector<ContactSwitch> contactSwitches(int cycles) const { return schedule_.contactSwitches(cycles); }
   double plannedForwardDistance(int cycles) const { return schedule_.forwardDistance(cycles); }
 
  private:
+  CrawlGait(const GaitParameters& params, const FootPositions& feet, const Eigen::Vector2d& cog_start,
+            const GaitTerrain* terrain);
   // Fills scratch_[from+1..Q] from scratch_[from]: each swing leg to its nominal foothold.
   void predictFrom(int from);
+  // Terrain: moves nominal_ onto chosen footholds and plans the posture holds.
+  void chooseFootholds(const FootPositions& feet);
+  void planApexes(int from);
+  // A per-hold value (index n + 1 for the swing of quarter n, 0 before, Q + 1 after), held in
+  // swings and moved by σ in shifts.
+  double posture(const std::vector<double>& holds, double t) const;
 
   GaitSchedule schedule_;
   std::vector<FootPositions> nominal_;  // nominal_[n]: the initial stance, stepped n quarters
   std::vector<FootPositions> feet_;     // feet_[n], n = 0..Q
   std::vector<FootPositions> scratch_;  // same size: the candidate plan during replan()
   CogTrajectory cog_;
+  GaitTerrain terrain_;
+  bool on_terrain_ = false;
+  std::vector<double> apex_;            // apex_[n]: the step-over apex of the swing of quarter n
+  std::vector<double> height_, pitch_;  // posture holds, Q + 2 each (zeros on flat ground)
   GaitDegradation degradation_;
   int last_phase_ = -1;
 };

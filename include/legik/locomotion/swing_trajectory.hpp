@@ -1,6 +1,11 @@
-// The desired path of one swing foot: a minimum-jerk spline from the lift-off foothold to the
-// touch-down target, plus a vertical lift bump. Position, velocity and acceleration are zero-
-// velocity, zero-acceleration at lift-off and touch-down, so the contact switches are smooth.
+// The desired path of one swing foot, zero-velocity and zero-acceleration at lift-off and
+// touch-down, so the contact switches are smooth. Two shapes:
+//  - the bump (flat ground): a minimum-jerk spline from the lift-off foothold to the touch-down
+//    target, plus a vertical lift bump;
+//  - the step-over (terrain): up to an apex height, across, and down, each a minimum-jerk
+//    piece joined at rest (C²), the horizontal motion starting once the foot is halfway up and
+//    ending once it is halfway down, so an edge next to either foothold is cleared by far less
+//    lift than the bump would need.
 #pragma once
 
 #include "legik/config.hpp"
@@ -23,6 +28,11 @@ class SwingTrajectory {
   SwingTrajectory(const Eigen::Vector3d& start, const Eigen::Vector3d& target, double lift, double t0,
                   double duration)
       : line_(start, target, t0, duration), lift_(lift) {}
+  // The step-over: z rises from start.z to `apex` over the first `rise` fraction of the swing
+  // (σ), holds, and descends to target.z over the last `rise`; xy moves start → target by σ
+  // over [rise/2, 1 − rise/2]. Precondition: 0 < rise ≤ 0.5, apex ≥ max(start.z, target.z).
+  static SwingTrajectory stepOver(const Eigen::Vector3d& start, const Eigen::Vector3d& target, double apex,
+                                  double t0, double duration, double rise = 0.3);
 
   // World frame; outside [t0, t0 + duration] the foot rests at start / target.
   SplinePoint3d evaluate(double t) const;
@@ -31,10 +41,15 @@ class SwingTrajectory {
   Eigen::Vector3d target() const { return line_.end(); }
   double startTime() const { return line_.startTime(); }
   double duration() const { return line_.duration(); }
+  // The bump's lift, or the step-over's apex height (world z).
+  bool isStepOver() const { return rise_ > 0.0; }
+  double apex() const { return apex_; }
 
  private:
   QuinticSpline3d line_;
   double lift_ = 0.0;
+  double rise_ = 0.0;  // > 0: the step-over
+  double apex_ = 0.0;
 };
 
 }  // namespace legik

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "legik/model/model.hpp"
+#include "legik/terrain/height_map.hpp"
 #include "legik/urdf/robot_description.hpp"
 
 namespace legik::sim {
@@ -20,6 +21,12 @@ struct SceneOptions {
   double floor_friction = -1.0;   // < 0: the description's friction
   double contact_timeconst = 0.005;  // s, MuJoCo solref time constant of the foot contacts
   double contact_dampratio = 1.0;
+  // The ground (not owned; nullptr or empty: the flat floor alone). The scene gets a MuJoCo
+  // height field "terrain" of the map's grid and extent, its elevation filled after compiling
+  // by fillHeightField (mujoco_robot.hpp); the floor plane drops to the map's lowest height
+  // when that is below 0 (a trench must be open).
+  const HeightMap* terrain = nullptr;
+  double terrain_friction = -1.0;  // < 0: the floor's
 };
 
 std::string generateMjcf(const Model& model, const RobotDescription& robot, const SceneOptions& options = {});

@@ -16,6 +16,7 @@
 #include "legik/model/configuration.hpp"
 #include "legik/model/data.hpp"
 #include "legik/model/model.hpp"
+#include "legik/terrain/height_map.hpp"
 #include "legik/urdf/robot_description.hpp"
 
 namespace legik::sim {
@@ -57,6 +58,12 @@ class MujocoRobot {
   void setTorques(const Eigen::Ref<const Eigen::VectorXd>& tau) const;
   // Normal force of the floor on each foot (legik leg order), from the contacts.
   void footNormalForces(Eigen::Ref<Eigen::VectorXd> forces) const;
+
+  // Fills the scene's height field "terrain" (generateMjcf with SceneOptions::terrain) with
+  // `map`, normalized to [0, 1] over the field's elevation range (row r of MuJoCo's field is
+  // y = −size[1] + r·2 size[1]/(nrow − 1), as the map's rows). Throws ModelError when the scene
+  // has no such field or its grid differs. Call before rendering (the renderer uploads it).
+  void fillHeightField(const HeightMap& map) const;
 
   int baseBody() const { return base_body_; }
   int footSite(int leg) const { return foot_sites_[leg]; }

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <limits>
 #include <vector>
 
 namespace legik::sim {
@@ -76,6 +77,13 @@ struct WalkMetrics {
   int gait_reduced_margins = 0;
   int gait_rejected_measurements = 0;
   double gait_smallest_margin = 0.0;                // m, smallest COG margin planned
+  // Terrain: the smallest footClearance of a swing foot over the physics ground, actual and
+  // planned, over the swing samples more than 2 cm (xy) from that swing's lift-off and
+  // touch-down points (NaN on the flat floor), and the swings that landed early (contact before
+  // the swing's end, in its second half).
+  double min_swing_clearance = std::numeric_limits<double>::quiet_NaN();          // m
+  double min_planned_swing_clearance = std::numeric_limits<double>::quiet_NaN();  // m
+  int early_touchdowns = 0;
   std::string end = "finished";                     // "finished" or "fell at t = … s"
   // The run's own names (leg order), so that figures never assume LittleDog's.
   std::vector<std::string> leg_names, knee_joints;

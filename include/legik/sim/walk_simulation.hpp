@@ -56,6 +56,14 @@ struct WalkSettings {
   int distortion_every = 5;
   std::vector<Push> pushes;        // disturbances on the base while walking
   double floor_friction = -1.0;    // < 0: the robot description's
+  // Terrain (README "Terrain"): the map the gait plans on; nullptr: the flat floor and today's
+  // gait. The physics gets the same map plus, with map_error > 0, unmodelled bumps of up to
+  // ±map_error m (4 cm tiles, seeded by map_error_seed) that the planner does not know.
+  std::shared_ptr<const HeightMap> terrain;
+  double terrain_friction = -1.0;  // < 0: the floor's
+  double terrain_clearance = 0.01; // m, the swing foot's clearance over the ground between footholds
+  double map_error = 0.0;
+  unsigned map_error_seed = 1;
 
   // Defaults for a robot: its description's gait settings.
   static WalkSettings forRobot(const RobotDescription& robot);
@@ -79,6 +87,8 @@ class WalkSimulation {
   const RobotDescription& robot() const { return robot_; }
   MujocoRobot& mujoco() { return *mujoco_; }
   const CrawlGait& gait() const { return *gait_; }
+  // The ground MuJoCo simulates (the planner's map plus the map error; empty: the flat floor).
+  const HeightMap& physicsTerrain() const { return physics_terrain_; }
   double time() const { return t_; }
 
   // The physics floor: the same scene stepped by MuJoCo alone, the logged torques replayed
@@ -97,6 +107,7 @@ class WalkSimulation {
   bool fallen() const;
   void applyPushes(bool walking);
   void checkReach() const;
+  void terrainMetrics(WalkMetrics& m) const;
 
   RobotDescription robot_;
   WalkSettings settings_;
@@ -112,6 +123,9 @@ class WalkSimulation {
   int substeps_ = 2;
   double t_ = 0.0, end_time_ = 0.0, cog_height_ = 0.0, nominal_height_ = 0.0;
   std::array<bool, 4> in_contact_{true, true, true, true};  // confirmed stance
+  HeightMap physics_terrain_;
+  int early_touchdowns_ = 0;
+  int early_leg_ = -1;             // terrain: swing leg that touched down before its swing ended
   int late_leg_ = -1;              // swing finished, touch-down not yet confirmed
   Eigen::Vector3d late_target_ = Eigen::Vector3d::Zero();
   double late_since_ = 0.0;

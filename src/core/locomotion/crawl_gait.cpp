@@ -1,6 +1,8 @@
 #include "legik/locomotion/crawl_gait.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -15,18 +17,51 @@ Eigen::Vector2d centroidXy(const FootPositions& feet) {
   return c;
 }
 
+double meanHeight(const FootPositions& feet) {
+  double z = 0.0;
+  for (const Eigen::Vector3d& f : feet) z += 0.25 * f.z();
+  return z;
+}
+
+// The fore-aft slope dz/dx of the feet: the least-squares line z = a + b x through them.
+double foreAftSlope(const FootPositions& feet) {
+  double mx = 0.0, mz = 0.0;
+  for (const Eigen::Vector3d& f : feet) {
+    mx += 0.25 * f.x();
+    mz += 0.25 * f.z();
+  }
+  double sxx = 0.0, sxz = 0.0;
+  for (const Eigen::Vector3d& f : feet) {
+    sxx += (f.x() - mx) * (f.x() - mx);
+    sxz += (f.x() - mx) * (f.z() - mz);
+  }
+  return sxx > 1e-12 ? sxz / sxx : 0.0;
+}
+
 }  // namespace
 
 CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet)
     : CrawlGait(params, feet, centroidXy(feet)) {}
 
-CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet,
-                     const Eigen::Vector2d& cog_start)
+CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet, const Eigen::Vector2d& cog_start)
+    : CrawlGait(params, feet, cog_start, nullptr) {}
+
+CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet, const Eigen::Vector2d& cog_start,
+                     const GaitTerrain& terrain)
+    : CrawlGait(params, feet, cog_start, &terrain) {}
+
+CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet, const Eigen::Vector2d& cog_start,
+                     const GaitTerrain* terrain)
     : schedule_(params),
       nominal_(schedule_.quarterCount() + 1, feet),
       feet_(nominal_),
       scratch_(feet_),
-      cog_(schedule_, cog_start) {
+      cog_(schedule_, cog_start),
+      terrain_(terrain ? *terrain : GaitTerrain{}),
+      on_terrain_(terrain != nullptr),
+      apex_(schedule_.quarterCount(), 0.0),
+      height_(schedule_.quarterCount() + 2, 0.0),
+      pitch_(schedule_.quarterCount() + 2, 0.0) {
   validateFeet(feet, "initial feet");
   if (!cog_start.allFinite()) {
     std::ostringstream os;
@@ -37,10 +72,71 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet,
     nominal_[n + 1] = nominal_[n];
     nominal_[n + 1][schedule_.swingLeg(n)].x() += schedule_.parameters().stride;  // flat ground, straight ahead
   }
+  if (on_terrain_) chooseFootholds(feet);
   cog_.requireMargin(0, nominal_);  // validation: the walk itself only degrades
   degradation_.smallest_margin = params.stability_margin;
   replan(-1.0, feet);
   last_phase_ = -1;
+}
+
+void CrawlGait::chooseFootholds(const FootPositions& feet) {
+  const int q_count = schedule_.quarterCount();
+  const GaitParameters& p = schedule_.parameters();
+  const HeightMap& map = terrain_.map;
+  terrain_.swing.min_lift = p.lift_height;
+  for (int n = 0; n < q_count; ++n) {
+    const int leg = schedule_.swingLeg(n);
+    nominal_[n + 1] = nominal_[n];
+    // The k-th swing of a leg aims one stride per cycle ahead of where it started (no drift
+    // from earlier choices); the foot centre keeps its height above the ground.
+    const Eigen::Vector2d ideal = feet[leg].head<2>() + Eigen::Vector2d((n / 4 + 1) * p.stride, 0.0);
+    const double above = feet[leg].z() - map.height(feet[leg].head<2>());
+    // Each support triangle is checked once, when its newest foothold is chosen: the triangle
+    // of quarter n + 1 holds this swing's foothold and three already chosen.
+    const auto keepsMargin = [&](const Eigen::Vector3d& c) {
+      if (n + 1 >= q_count) return true;  // the final stand has all four feet
+      FootPositions f = nominal_[n + 1];
+      f[leg] = c;
+      return inradius(supportTriangle(f, schedule_.swingLeg(n + 1))) >= p.stability_margin;
+    };
+    const std::optional<Eigen::Vector3d> chosen = chooseFoothold(map, ideal, terrain_.footholds, keepsMargin);
+    if (!chosen) {
+      std::ostringstream os;
+      os << "terrain: no flat foothold that keeps the COG margin within (" << terrain_.footholds.search_forward << ", "
+         << terrain_.footholds.search_sideways << ") m of leg " << leg << "'s nominal foothold (" << ideal.x() << ", "
+         << ideal.y() << ") in quarter " << n;
+      throw InvalidArgument(os.str());
+    }
+    nominal_[n + 1][leg] = Eigen::Vector3d(chosen->x(), chosen->y(), chosen->z() + above);
+  }
+  // Posture holds: index n + 1 is the swing of quarter n, planned from the stance after it.
+  const double z0 = meanHeight(nominal_[0]), slope0 = foreAftSlope(nominal_[0]);
+  for (int k = 1; k <= q_count + 1; ++k) {
+    const FootPositions& f = nominal_[std::min(k, q_count)];
+    height_[k] = meanHeight(f) - z0;
+    // Nose up (a negative rotation about +y) as the feet climb ahead.
+    pitch_[k] = std::clamp(-std::atan(foreAftSlope(f)) + std::atan(slope0), -terrain_.max_pitch, terrain_.max_pitch);
+  }
+}
+
+void CrawlGait::planApexes(int from) {
+  for (int n = std::max(from, 0); n < schedule_.quarterCount(); ++n) {
+    const int leg = schedule_.swingLeg(n);
+    apex_[n] = stepOverApex(terrain_.map, feet_[n][leg], feet_[n + 1][leg], terrain_.swing);
+  }
+}
+
+double CrawlGait::posture(const std::vector<double>& holds, double t) const {
+  const GaitPhase ph = schedule_.phaseAt(t);
+  switch (ph.kind) {
+    case PhaseKind::Stand:
+      return ph.index < 0 ? holds.front() : holds.back();
+    case PhaseKind::Swing:
+      return holds[ph.quarter + 1];
+    case PhaseKind::Shift:
+      break;
+  }
+  return holds[ph.quarter] + minimumJerk(ph.progress).value * (holds[ph.quarter + 1] - holds[ph.quarter]);
 }
 
 void CrawlGait::predictFrom(int from) {
@@ -79,6 +175,7 @@ void CrawlGait::replan(double t, const FootPositions& measured_feet) {
     degradation_.smallest_margin = std::min(degradation_.smallest_margin, margin);
   }
   std::swap(feet_, scratch_);
+  if (on_terrain_) planApexes(from);
 }
 
 bool CrawlGait::update(double t, const FootPositions& measured_feet) {
@@ -101,6 +198,9 @@ SplinePoint3d CrawlGait::foot(int leg, double t) const {
 
 SwingTrajectory CrawlGait::swing(int quarter) const {
   const int leg = schedule_.swingLeg(quarter);
+  if (on_terrain_)
+    return SwingTrajectory::stepOver(feet_[quarter][leg], feet_[quarter + 1][leg], apex_[quarter],
+                                     schedule_.liftOffTime(quarter), schedule_.swingDuration(), terrain_.swing.rise);
   return SwingTrajectory(feet_[quarter][leg], feet_[quarter + 1][leg], schedule_.parameters().lift_height,
                          schedule_.liftOffTime(quarter), schedule_.swingDuration());
 }

@@ -1,0 +1,45 @@
+// Footholds on a height map: from the gait's nominal foothold, the nearest point that is
+// reachable (within a search window around the nominal), locally flat (the ground within a disc
+// around it lies on one plane to a tolerance, so no edge, step riser or gap rim is under or near
+// the foot) and not too steep, and that the caller's test accepts (the gait checks the COG
+// margin of the support triangle the foothold completes). Candidates are tried in order of
+// their distance to the nominal, so on flat ground the nominal itself is chosen.
+#pragma once
+
+#include "legik/config.hpp"
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+
+#include "legik/terrain/height_map.hpp"
+
+namespace legik {
+
+struct FootholdOptions {
+  double search_forward = 0.04;   // m, how far ahead of / behind the nominal a foothold may move (x)
+  double search_sideways = 0.015; // m, and sideways (y)
+  double step = 0.005;            // m, spacing of the candidates
+  // The disc that must be flat: the foot's radius plus a margin, so that the sphere's contact
+  // point rolling over a stance (5–9 mm on LittleDog) stays on the same plane.
+  double flat_radius = 0.022;     // m
+  double flat_tolerance = 0.003;  // m, largest deviation of the disc from the plane at its centre
+  double max_slope = 0.36;        // |∇h| (20°): steeper ground is no foothold for a point foot
+};
+
+// Deviation of the ground within `radius` of p from the plane through h(p) with slope ∇h(p),
+// the slope taken between opposite points of the disc (so a uniform slope deviates by 0):
+// sampled on rings of 16 directions (an edge within 0.98 radius of p crosses the sampled
+// points), every resolution/2 of radius.
+double flatnessDeviation(const HeightMap& map, const Eigen::Vector2d& p, double radius);
+
+// Whether p is a foothold by the options' flatness and slope (reach and the caller's test aside).
+bool isFlatFoothold(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& options);
+
+// The chosen foothold (x, y, ground height), or nullopt when no candidate in the window
+// qualifies. `accept` (may be empty) sees each qualifying candidate, nearest first.
+std::optional<Eigen::Vector3d> chooseFoothold(const HeightMap& map, const Eigen::Vector2d& nominal,
+                                              const FootholdOptions& options,
+                                              const std::function<bool(const Eigen::Vector3d&)>& accept = {});
+
+}  // namespace legik

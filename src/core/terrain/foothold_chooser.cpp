@@ -1,0 +1,59 @@
+#include "legik/terrain/foothold_chooser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace legik {
+
+double flatnessDeviation(const HeightMap& map, const Eigen::Vector2d& p, double radius) {
+  constexpr int kDirections = 16;
+  const double h0 = map.height(p);
+  const int rings = std::max(1, static_cast<int>(std::ceil(radius / (0.5 * map.resolution()))));
+  // The plane's slope from the outer ring's opposite points: exact for a plane, and an edge
+  // anywhere in the disc then shows as a deviation on one side or the other.
+  const Eigen::Vector2d gx(radius, 0.0), gy(0.0, radius);
+  const Eigen::Vector2d g((map.height(p + gx) - map.height(p - gx)) / (2 * radius),
+                          (map.height(p + gy) - map.height(p - gy)) / (2 * radius));
+  double worst = 0.0;
+  for (int r = 1; r <= rings; ++r) {
+    const double rho = radius * r / rings;
+    for (int k = 0; k < kDirections; ++k) {
+      const double a = 2.0 * M_PI * k / kDirections;
+      const Eigen::Vector2d d(rho * std::cos(a), rho * std::sin(a));
+      worst = std::max(worst, std::abs(map.height(p + d) - (h0 + g.dot(d))));
+    }
+  }
+  return worst;
+}
+
+bool isFlatFoothold(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& o) {
+  if (map.empty()) return true;
+  const double r = o.flat_radius;
+  const Eigen::Vector2d g((map.height(p + Eigen::Vector2d(r, 0)) - map.height(p - Eigen::Vector2d(r, 0))) / (2 * r),
+                          (map.height(p + Eigen::Vector2d(0, r)) - map.height(p - Eigen::Vector2d(0, r))) / (2 * r));
+  return g.norm() <= o.max_slope && flatnessDeviation(map, p, r) <= o.flat_tolerance;
+}
+
+std::optional<Eigen::Vector3d> chooseFoothold(const HeightMap& map, const Eigen::Vector2d& nominal,
+                                              const FootholdOptions& o,
+                                              const std::function<bool(const Eigen::Vector3d&)>& accept) {
+  const int nx = static_cast<int>(std::floor(o.search_forward / o.step + 1e-9));
+  const int ny = static_cast<int>(std::floor(o.search_sideways / o.step + 1e-9));
+  std::vector<Eigen::Vector2d> candidates;
+  candidates.reserve(static_cast<size_t>(2 * nx + 1) * (2 * ny + 1));
+  for (int a = -nx; a <= nx; ++a)
+    for (int b = -ny; b <= ny; ++b) candidates.push_back(nominal + o.step * Eigen::Vector2d(a, b));
+  // Nearest first; ties (same distance) in a fixed order, so the choice is deterministic.
+  std::stable_sort(candidates.begin(), candidates.end(), [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+    return (u - nominal).squaredNorm() < (v - nominal).squaredNorm() - 1e-15;
+  });
+  for (const Eigen::Vector2d& c : candidates) {
+    if (!isFlatFoothold(map, c, o)) continue;
+    const Eigen::Vector3d foothold(c.x(), c.y(), map.height(c));
+    if (!accept || accept(foothold)) return foothold;
+  }
+  return std::nullopt;
+}
+
+}  // namespace legik

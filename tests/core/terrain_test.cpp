@@ -1,0 +1,261 @@
+// Terrain in the core: the height map against literal formulas, the built-in boards' stated
+// geometry, the foothold chooser on synthetic maps (never on an edge or over a gap), the swing
+// clearance over a barrier, and the crawl planned on terrain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "legik/error.hpp"
+#include "legik/locomotion/cog_trajectory.hpp"
+#include "legik/locomotion/crawl_gait.hpp"
+#include "legik/terrain/boards.hpp"
+#include "legik/terrain/foothold_chooser.hpp"
+#include "legik/terrain/height_map.hpp"
+#include "legik/terrain/swing_clearance.hpp"
+
+namespace legik {
+namespace {
+
+// A map of f on x ∈ [x0, x1], y ∈ [y0, y1] at `res`.
+template <typename F>
+HeightMap sampled(double res, double x0, double x1, double y0, double y1, F f) {
+  const int cols = static_cast<int>(std::round((x1 - x0) / res)) + 1, rows = static_cast<int>(std::round((y1 - y0) / res)) + 1;
+  std::vector<double> h;
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) h.push_back(f(x0 + j * res, y0 + i * res));
+  return HeightMap(res, Eigen::Vector2d(x0, y0), rows, cols, h);
+}
+
+TEST(HeightMap, BilinearIsExactOnABilinearFunctionAndZeroOutside) {
+  // h = 1 + 2x − 3y + 4xy is bilinear: interpolation reproduces it exactly (to rounding, 1e-12
+  // for values of order 10 formed by a few products).
+  auto f = [](double x, double y) { return 1 + 2 * x - 3 * y + 4 * x * y; };
+  const HeightMap map = sampled(0.1, -0.5, 0.7, -0.3, 0.4, f);
+  for (double x = -0.5; x <= 0.7; x += 0.0137)
+    for (double y = -0.3; y <= 0.4; y += 0.0191) EXPECT_NEAR(map.height(x, y), f(x, y), 1e-12) << x << ", " << y;
+  EXPECT_EQ(map.height(-0.51, 0.0), 0.0);
+  EXPECT_EQ(map.height(0.0, 0.41), 0.0);
+  EXPECT_EQ(map.height(std::nan(""), 0.0), 0.0);
+  EXPECT_EQ(HeightMap().height(1.0, 2.0), 0.0);
+}
+
+TEST(HeightMap, NormalOfAPlaneIsItsLiteralNormal) {
+  // z = 0.2 x − 0.1 y: normal ∝ (−0.2, 0.1, 1); central differences of a plane are exact.
+  const HeightMap map = sampled(0.01, -0.2, 0.2, -0.2, 0.2, [](double x, double y) { return 0.2 * x - 0.1 * y; });
+  const Eigen::Vector3d n = map.normal(Eigen::Vector2d(0.03, -0.05));
+  EXPECT_LT((n - Eigen::Vector3d(-0.2, 0.1, 1.0).normalized()).norm(), 1e-12);
+}
+
+TEST(HeightMap, RefusesBadGrids) {
+  EXPECT_THROW(HeightMap(0.0, Eigen::Vector2d::Zero(), 2, 2, {0, 0, 0, 0}), InvalidArgument);
+  EXPECT_THROW(HeightMap(-0.01, Eigen::Vector2d::Zero(), 2, 2, {0, 0, 0, 0}), InvalidArgument);
+  EXPECT_THROW(HeightMap(0.01, Eigen::Vector2d::Zero(), 2, 2, {0, 0, 0}), InvalidArgument);
+  EXPECT_THROW(HeightMap(0.01, Eigen::Vector2d::Zero(), 2, 2, {0, std::nan(""), 0, 0}), InvalidArgument);
+}
+
+TEST(Boards, HaveTheStatedGeometry) {
+  EXPECT_TRUE(makeBoard("flat").map.empty());
+  const HeightMap slope = makeBoard("slope").map;
+  EXPECT_NEAR(slope.height(0.25, 0.0), std::tan(10 * M_PI / 180) * 0.05, 1e-12);  // on the way up
+  EXPECT_NEAR(slope.gradient(Eigen::Vector2d(0.25, 0.0)).x(), std::tan(10 * M_PI / 180), 1e-9);
+  EXPECT_NEAR(slope.gradient(Eigen::Vector2d(0.45, 0.0)).x(), -std::tan(10 * M_PI / 180), 1e-9);
+  const HeightMap steps = makeBoard("steps").map;
+  for (auto [x, z] : {std::pair{0.1, 0.0}, {0.25, 0.03}, {0.35, 0.06}, {0.45, 0.09}, {0.55, 0.06}, {0.65, 0.03}, {0.75, 0.0}})
+    EXPECT_NEAR(steps.height(x, 0.0), z, 1e-12) << x;
+  const HeightMap barrier = makeBoard("barrier").map;
+  EXPECT_NEAR(barrier.height(0.29, 0.1), 0.06, 1e-12);
+  EXPECT_NEAR(barrier.height(0.24, 0.1), 0.0, 1e-12);
+  EXPECT_NEAR(barrier.height(0.34, 0.1), 0.0, 1e-12);
+  const HeightMap gap = makeBoard("gap").map;
+  EXPECT_LT(gap.height(0.275, 0.0), -0.05);
+  EXPECT_NEAR(gap.height(0.24, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(makeBoard("mesa").map.height(0.4, 0.05), 0.107, 1e-12);
+  // Rocks: tile heights in [0, 3] cm, different per seed, the same for the same seed.
+  const HeightMap rocks1 = makeBoard("rocks", 1).map, rocks2 = makeBoard("rocks", 2).map;
+  EXPECT_GE(rocks1.minHeight(), 0.0);
+  EXPECT_LE(rocks1.maxHeight(), 0.03);
+  EXPECT_GT(rocks1.maxHeight(), 0.02);
+  EXPECT_EQ(rocks1.heights(), makeBoard("rocks", 1).map.heights());
+  EXPECT_NE(rocks1.heights(), rocks2.heights());
+  EXPECT_THROW(makeBoard("moon"), InvalidArgument);
+}
+
+TEST(Boards, RockTilesAreFourToSixCentimetres) {
+  // Along a row through the field, the x-runs of equal height between height changes are the
+  // tiles (two neighbours of equal height would merge: rare with continuous heights).
+  const HeightMap rocks = makeBoard("rocks", 3).map;
+  const int i = static_cast<int>(std::round((0.013 - rocks.origin().y()) / rocks.resolution()));
+  std::vector<double> changes;
+  for (int j = 1; j < rocks.cols(); ++j) {
+    const double x = rocks.origin().x() + j * rocks.resolution();
+    if (x > 0.2 && x < 0.6 && rocks.at(i, j) != rocks.at(i, j - 1)) changes.push_back(x);
+  }
+  ASSERT_GE(changes.size(), 4u);
+  for (size_t k = 1; k + 1 < changes.size(); ++k) {
+    // Tile edges fall between grid points: a run is within one cell of the tile's width.
+    EXPECT_GE(changes[k] - changes[k - 1], 0.04 - 0.005 - 1e-9);
+    EXPECT_LE(changes[k] - changes[k - 1], 0.06 + 0.005 + 1e-9);
+  }
+}
+
+// Distance from p to the nearest point where the true (not interpolated) ground has an edge:
+// the literal edges of a synthetic map.
+TEST(FootholdChooser, NeverPicksAPointNearAStepEdge) {
+  // A 4 cm step at x = 0.1 on a 5 mm grid.
+  const double edge = 0.1;
+  const HeightMap map = sampled(0.005, -0.3, 0.5, -0.2, 0.2, [&](double x, double) { return x >= edge ? 0.04 : 0.0; });
+  FootholdOptions o;
+  for (double nx = 0.04; nx <= 0.16; nx += 0.0025) {
+    const auto f = chooseFoothold(map, Eigen::Vector2d(nx, 0.01), o);
+    ASSERT_TRUE(f.has_value()) << nx;
+    // The bilinear ramp spans one cell before the edge: the disc must clear [edge − res, edge].
+    const double distance = f->x() < edge ? edge - 0.005 - f->x() : f->x() - edge;
+    EXPECT_GE(distance, 0.98 * o.flat_radius - 1e-9) << "nominal " << nx << " chose x = " << f->x();
+    EXPECT_NEAR(f->z(), map.height(f->head<2>()), 1e-12);
+    EXPECT_LE((f->head<2>() - Eigen::Vector2d(nx, 0.01)).cwiseAbs().maxCoeff(), o.search_forward + 1e-9);
+  }
+}
+
+TEST(FootholdChooser, NeverPicksAPointOverOrAtTheRimOfAGap) {
+  // A 5 cm trench, 10 cm deep, between x = 0.25 and 0.30.
+  const HeightMap map = makeBoard("gap").map;
+  FootholdOptions o;
+  for (double nx = 0.2; nx <= 0.35; nx += 0.0025) {
+    const auto f = chooseFoothold(map, Eigen::Vector2d(nx, -0.04), o);
+    // Over the trench's middle the window (±4 cm) may hold no flat point: no foothold then.
+    // From either rim outwards one is always within reach (a rim plus the flat disc and the
+    // one-cell ramp is 2.7 cm).
+    if (nx <= 0.25 || nx >= 0.30) ASSERT_TRUE(f.has_value()) << nx;
+    if (!f) continue;
+    EXPECT_GE(f->z(), -1e-12) << "a foothold in the trench";
+    const double to_rim = f->x() < 0.25 ? 0.25 - f->x() : f->x() - 0.30;
+    EXPECT_GE(to_rim, 0.98 * o.flat_radius - 1e-9) << "nominal " << nx << " chose x = " << f->x();
+  }
+}
+
+TEST(FootholdChooser, KeepsTheNominalOnFlatGroundAndOnAUniformSlope) {
+  const HeightMap slope = sampled(0.005, -0.3, 0.5, -0.2, 0.2, [](double x, double) { return 0.15 * x; });
+  for (const HeightMap* map : {&slope}) {
+    const auto f = chooseFoothold(*map, Eigen::Vector2d(0.1, 0.05), FootholdOptions{});
+    ASSERT_TRUE(f.has_value());
+    EXPECT_LT((f->head<2>() - Eigen::Vector2d(0.1, 0.05)).norm(), 1e-12);
+    EXPECT_NEAR(f->z(), 0.015, 1e-12);
+  }
+  const auto flat = chooseFoothold(HeightMap(), Eigen::Vector2d(0.3, -0.2), FootholdOptions{});
+  ASSERT_TRUE(flat.has_value());
+  EXPECT_EQ(flat->x(), 0.3);
+  EXPECT_EQ(flat->z(), 0.0);
+}
+
+TEST(FootholdChooser, HonoursTheCallersTestAndReportsFailure) {
+  const HeightMap map = makeBoard("barrier").map;
+  // Refusing everything ahead of x = 0.2 forces a point behind it.
+  const auto f = chooseFoothold(map, Eigen::Vector2d(0.21, 0.0), FootholdOptions{},
+                                [](const Eigen::Vector3d& c) { return c.x() < 0.2; });
+  ASSERT_TRUE(f.has_value());
+  EXPECT_LT(f->x(), 0.2);
+  EXPECT_FALSE(chooseFoothold(map, Eigen::Vector2d(0.21, 0.0), FootholdOptions{}, [](const Eigen::Vector3d&) { return false; }));
+}
+
+// The barrier's literal ground: 6 cm for x ∈ [0.25, 0.33], else 0.
+double barrierHeight(double x) { return x >= 0.25 && x <= 0.33 ? 0.06 : 0.0; }
+
+TEST(SwingClearance, AStepOverSwingClearsTheBarrierAtEverySample) {
+  const HeightMap map = makeBoard("barrier").map;
+  const double r = 0.0103;
+  SwingClearance o;
+  o.clearance = 0.01;
+  o.foot_radius = r;
+  o.min_lift = 0.0;  // the apex the barrier alone asks for
+  // Footholds 2.2 cm from either face (the chooser's flat disc), the foot centre r above ground.
+  for (const auto& [a, b] : {std::pair{Eigen::Vector3d(0.21, 0.05, r), Eigen::Vector3d(0.29, 0.05, 0.06 + r)},
+                             {Eigen::Vector3d(0.29, 0.05, 0.06 + r), Eigen::Vector3d(0.37, 0.05, r)},
+                             {Eigen::Vector3d(0.2, 0.05, r), Eigen::Vector3d(0.36, 0.05, r)}}) {
+    const double apex = stepOverApex(map, a, b, o);
+    const SwingTrajectory swing = SwingTrajectory::stepOver(a, b, apex, 1.0, 0.75, o.rise);
+    // 2000 samples (10× the planner's), against the literal barrier: the lowest point of the
+    // sphere above each ground point within r of its centre, the ground sampled every 0.5 mm.
+    double worst = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 2000; ++k) {
+      const Eigen::Vector3d p = swing.evaluate(1.0 + 0.75 * k / 2000).position;
+      if ((p - a).head<2>().norm() < o.endpoint_radius || (p - b).head<2>().norm() < o.endpoint_radius) continue;
+      for (double dx = -r; dx <= r + 1e-12; dx += 0.0005) {
+        const double ground = barrierHeight(p.x() + dx);
+        const double bottom = p.z() - std::sqrt(std::max(0.0, r * r - dx * dx));  // sphere's underside at dx
+        worst = std::min(worst, bottom - ground);
+      }
+    }
+    EXPECT_GE(worst, o.clearance) << "swing " << a.transpose() << " -> " << b.transpose() << ", apex " << apex;
+    // And no higher than needed: within the 1 mm safety and 2 mm of sampling above the clearance.
+    EXPECT_LT(worst, o.clearance + 0.004) << "apex " << apex;
+  }
+}
+
+TEST(SwingTrajectory, StepOverIsC2AndRestsAtBothEnds) {
+  const Eigen::Vector3d a(0.0, 0.0, 0.01), b(0.08, 0.01, 0.04);
+  const SwingTrajectory s = SwingTrajectory::stepOver(a, b, 0.09, 2.0, 0.75);
+  EXPECT_LT((s.evaluate(2.0).position - a).norm(), 1e-15);
+  EXPECT_LT((s.evaluate(2.75).position - b).norm(), 1e-15);
+  EXPECT_LT(s.evaluate(2.0).velocity.norm() + s.evaluate(2.75).velocity.norm(), 1e-12);
+  EXPECT_NEAR(s.evaluate(2.375).position.z(), 0.09, 1e-12);
+  // Velocity and acceleration are the derivatives of position (central differences, h = 1e-5:
+  // truncation ~h² × the third derivative, ~1e-6 here).
+  const double h = 1e-5;
+  for (double t = 2.01; t < 2.75; t += 0.0123) {
+    const SplinePoint3d p = s.evaluate(t);
+    const Eigen::Vector3d v = (s.evaluate(t + h).position - s.evaluate(t - h).position) / (2 * h);
+    const Eigen::Vector3d acc = (s.evaluate(t + h).velocity - s.evaluate(t - h).velocity) / (2 * h);
+    EXPECT_LT((p.velocity - v).norm(), 1e-6) << t;
+    EXPECT_LT((p.acceleration - acc).norm(), 1e-4) << t;
+  }
+}
+
+FootPositions littleDogFeet(double z) {
+  return {Eigen::Vector3d(0.1, 0.08, z), Eigen::Vector3d(0.1, -0.08, z), Eigen::Vector3d(-0.1, 0.08, z),
+          Eigen::Vector3d(-0.1, -0.08, z)};
+}
+
+TEST(CrawlGaitOnTerrain, FlatTerrainPlansTheFlatFootholds) {
+  GaitParameters p;
+  p.cycles = 2;
+  const CrawlGait flat(p, littleDogFeet(0.01));
+  GaitTerrain t;
+  const CrawlGait terrain(p, littleDogFeet(0.01), Eigen::Vector2d::Zero(), t);
+  for (int n = 0; n < 8; ++n) EXPECT_LT((flat.target(n) - terrain.target(n)).norm(), 1e-15) << n;
+  EXPECT_EQ(terrain.cogHeightOffset(5.0), 0.0);
+  EXPECT_EQ(terrain.basePitch(5.0), 0.0);
+}
+
+TEST(CrawlGaitOnTerrain, FootholdsOnTheBarrierBoardAreFlatKeepTheMarginAndTheBodyRises) {
+  GaitParameters p;
+  p.cycles = 5;
+  GaitTerrain t;
+  t.map = makeBoard("barrier").map;
+  t.swing.foot_radius = 0.0103;
+  const CrawlGait gait(p, littleDogFeet(0.0103), Eigen::Vector2d::Zero(), t);
+  bool on_top = false;
+  for (int n = 0; n < gait.schedule().quarterCount(); ++n) {
+    const Eigen::Vector3d f = gait.nominalTarget(n);
+    EXPECT_TRUE(isFlatFoothold(t.map, f.head<2>(), t.footholds)) << n;
+    EXPECT_NEAR(f.z(), t.map.height(f.head<2>()) + 0.0103, 1e-12);
+    const double to_face = std::min(std::abs(f.x() - 0.25), std::abs(f.x() - 0.33));
+    EXPECT_GE(to_face, 0.98 * t.footholds.flat_radius - 0.005) << n;
+    if (n + 1 < gait.schedule().quarterCount()) {
+      EXPECT_GE(inradius(supportTriangle(gait.footholds(n + 1), gait.schedule().swingLeg(n + 1))), p.stability_margin) << n;
+    }
+    if (f.z() > 0.05) {
+      on_top = true;
+      // The swing onto it clears the bar: the planner's apex is above bar + radius + clearance.
+      EXPECT_GT(gait.swing(n).apex(), 0.06 + 0.0103 + t.swing.clearance);
+    }
+  }
+  EXPECT_TRUE(on_top) << "no foothold on the barrier: it was stepped over (8 cm deep, 8 cm stride)";
+  // With a foot on the bar, the COG height target rises by a quarter of 6 cm per foot on it.
+  double highest = 0.0;
+  for (double time = 0.0; time < gait.schedule().endTime(); time += 0.05) highest = std::max(highest, gait.cogHeightOffset(time));
+  EXPECT_GT(highest, 0.015 - 1e-9);
+}
+
+}  // namespace
+}  // namespace legik

@@ -1,0 +1,73 @@
+// The terrain in MuJoCo: the scene's height field against the planner's HeightMap (MuJoCo's
+// own ray casting as the oracle), and a short walk on a board.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "legik/sim/mjcf.hpp"
+#include "legik/sim/mujoco_robot.hpp"
+#include "legik/sim/walk_simulation.hpp"
+#include "legik/terrain/boards.hpp"
+
+namespace legik::sim {
+namespace {
+
+const std::string kLittleDog = std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json";
+
+// Ground height at (x, y) by casting a ray straight down from z = 1 m at MuJoCo's static geoms.
+double rayHeight(const mjModel* m, const mjData* d, double x, double y) {
+  const mjtNum from[3] = {x, y, 1.0}, down[3] = {0.0, 0.0, -1.0};
+  int geom = -1;
+  // All geom groups, static geoms included, no body excluded (the robot is moved away).
+  const mjtNum distance = mj_ray(m, d, from, down, nullptr, 1, -1, &geom);
+  return 1.0 - distance;
+}
+
+TEST(TerrainScene, MujocoHeightFieldIsThePlannersMapAtEveryGridPoint) {
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  const Model model = robot.buildModel();
+  for (const char* name : {"rocks", "gap", "mesa"}) {
+    const HeightMap map = makeBoard(name, 5).map;
+    SceneOptions scene;
+    scene.terrain = &map;
+    MujocoRobot mj(model, robot, generateMjcf(model, robot, scene));
+    mj.fillHeightField(map);
+    mjModel* m = mj.mjModelPtr();
+    mjData* d = mj.mjDataPtr();
+    // Move the robot far away so that rays hit only the ground.
+    d->qpos[0] = 50.0;
+    mj_forward(m, d);
+    // MuJoCo stores the normalized elevation as float (24-bit mantissa): a relative error of
+    // 6e-8 of the elevation range (≤ 0.21 m here) is 1.3e-8 m; the ray's own arithmetic adds
+    // rounding of order 1e-15. At grid points both surfaces pass through the same heights; a
+    // row/column swap or a flipped axis would miss by centimetres.
+    for (int i = 3; i < map.rows(); i += 7)
+      for (int j = 5; j < map.cols(); j += 11) {
+        const double x = map.origin().x() + j * map.resolution(), y = map.origin().y() + i * map.resolution();
+        // Just inside the cell corner, where both surfaces are continuous, not on an edge's riser.
+        ASSERT_NEAR(rayHeight(m, d, x, y), map.at(i, j), 1e-6) << name << " at (" << x << ", " << y << ")";
+      }
+  }
+}
+
+TEST(TerrainScene, FlatBoardWalkOneCycleMethod3) {
+  // The terrain planner on the flat board: step-over swings, early-touch-down handling, and the
+  // posture following (zero here) in a 6 s walk; it must walk as the flat gait does.
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  WalkSettings settings = WalkSettings::forRobot(robot);
+  settings.gait.cycles = 1;
+  settings.controller.method = BalanceMethod::Method3;
+  settings.terrain = std::make_shared<const HeightMap>();
+  WalkSimulation sim(robot, settings);
+  const WalkMetrics m = sim.run();
+  EXPECT_FALSE(m.fell);
+  EXPECT_GT(m.distance, 0.9 * m.planned_distance);
+  EXPECT_GT(m.min_stability_margin, 0.0);
+  // Clearance over the floor at least the planned 1 cm less the swing tracking error (method
+  // 3's LF z rms is ~3.5 mm on flat ground, its max ~8 mm).
+  EXPECT_GT(m.min_swing_clearance, 0.0);
+  EXPECT_GE(m.min_planned_swing_clearance, settings.terrain_clearance);
+}
+
+}  // namespace
+}  // namespace legik::sim
