@@ -147,7 +147,7 @@ Board loadTerrain(const std::string& name, unsigned seed) {
   Board b;
   b.name = name;
   b.map = std::move(file.map);
-  b.length = b.map.origin().x() + (b.map.cols() - 1) * b.map.resolution();
+  b.length = crossingLength(b.map);
   return b;
 }
 

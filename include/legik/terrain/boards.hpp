@@ -1,5 +1,5 @@
 // The built-in terrain boards (issue 10), each a HeightMap in the terrain-file format, on a
-// 5 mm grid from x = −0.4 m to the end of the course, y = ±0.3 m. The robot starts at the
+// 5 mm grid from x = −0.4 m to 0.5 m past the last feature, y = ±0.3 m. The robot starts at the
 // origin facing +x on flat ground; every feature begins at x ≥ 0.2 m:
 //   flat     no grid at all (the plain floor)
 //   slope    10° up over 0.10 m, a 0.10 m plateau, 10° down over 0.10 m
@@ -32,6 +32,10 @@ Board makeBoard(const std::string& name, unsigned seed = 1);
 // Unmodelled bumps for `--map-error`: `map` plus tiles 4 cm on a side with heights uniform in
 // [−amplitude, amplitude] (seeded), over the map's grid (an empty map gets the grid of a flat
 // 2 m × 0.6 m board first). What the physics sees while the planner keeps `map`.
+// The `length` of a board given as a map (a terrain file): the x of its last non-zero height
+// (at least the flat board's 0.12 m) plus 0.2 m; for a built-in board, its length to a cell.
+double crossingLength(const HeightMap& map);
+
 HeightMap withBumps(const HeightMap& map, double amplitude, unsigned seed);
 
 }  // namespace legik

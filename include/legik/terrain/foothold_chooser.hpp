@@ -18,13 +18,18 @@ namespace legik {
 
 struct FootholdOptions {
   double search_forward = 0.04;   // m, how far ahead of / behind the nominal a foothold may move (x)
-  double search_sideways = 0.015; // m, and sideways (y)
+  double search_sideways = 0.02;  // m, and sideways (y)
   double step = 0.005;            // m, spacing of the candidates
-  // The disc that must be flat: the foot's radius plus a margin, so that the sphere's contact
-  // point rolling over a stance (5–9 mm on LittleDog) stays on the same plane.
-  double flat_radius = 0.022;     // m
+  // The disc that must be flat: LittleDog's foot radius (1.03 cm) plus a margin for the
+  // contact point rolling over a stance; small enough that the rocks' 4 cm tiles hold it.
+  double flat_radius = 0.015;     // m
   double flat_tolerance = 0.003;  // m, largest deviation of the disc from the plane at its centre
   double max_slope = 0.36;        // |∇h| (20°): steeper ground is no foothold for a point foot
+  // A gap: ground with higher ground on both sides (along x or along y) within gap_radius, by
+  // more than gap_depth. A trench floor may be flat and wide enough for a foot; it is still no
+  // foothold (the foot could not leave it). Rocks (≤ 3 cm apart) are not gaps.
+  double gap_radius = 0.06;       // m
+  double gap_depth = 0.04;        // m
 };
 
 // Deviation of the ground within `radius` of p from the plane through h(p) with slope ∇h(p),
@@ -33,7 +38,12 @@ struct FootholdOptions {
 // points), every resolution/2 of radius.
 double flatnessDeviation(const HeightMap& map, const Eigen::Vector2d& p, double radius);
 
-// Whether p is a foothold by the options' flatness and slope (reach and the caller's test aside).
+// Whether p lies in a gap (see FootholdOptions): higher ground by more than gap_depth on both
+// sides, in x or in y, within gap_radius (sampled every resolution/2).
+bool inGap(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& options);
+
+// Whether p is a foothold by the options' flatness, slope and gaps (reach and the caller's
+// test aside).
 bool isFlatFoothold(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& options);
 
 // The chosen foothold (x, y, ground height), or nullopt when no candidate in the window

@@ -1,5 +1,6 @@
 #include "legik/terrain/boards.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -10,13 +11,16 @@ namespace legik {
 namespace {
 
 constexpr double kResolution = 0.005;
-constexpr double kStartX = -0.4, kHalfWidth = 0.3, kTail = 0.2;
+// The grid runs on 0.5 m past the last feature: the front feet walk ~0.3 m past the base, which
+// stops 0.2 m past it (length), and the physics floor drops outside the grid when the map has a
+// trench.
+constexpr double kStartX = -0.4, kHalfWidth = 0.3, kTail = 0.5;
 
 // A uniform number in [lo, hi) from mt19937's raw 32-bit output: std::mt19937 is specified
 // bit for bit, std::uniform_real_distribution is not, so a seed gives the same board everywhere.
 double uniform(std::mt19937& rng, double lo, double hi) { return lo + (hi - lo) * (rng() / 4294967296.0); }
 
-// A grid from x = kStartX to `end_x` + 0.2 m, |y| ≤ kHalfWidth, with heights f(x, y).
+// A grid from x = kStartX to `end_x` + kTail, |y| ≤ kHalfWidth, with heights f(x, y).
 HeightMap grid(double end_x, const std::function<double(double, double)>& f) {
   const int cols = static_cast<int>(std::ceil((end_x + kTail - kStartX) / kResolution)) + 1;
   const int rows = static_cast<int>(std::round(2 * kHalfWidth / kResolution)) + 1;
@@ -81,14 +85,13 @@ Board makeBoard(const std::string& name, unsigned seed) {
   } else if (name == "steps") {
     end = 0.7;
     b.map = grid(end, [](double x, double) {
-      const double rise = 0.03, tread = 0.1;
+      const double rise = 0.03;  // treads of 0.1 m between the edges
       const double edges[6] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
       int level = 0;
       for (int k = 0; k < 3; ++k)
         if (x >= edges[k]) level = k + 1;
       for (int k = 3; k < 6; ++k)
         if (x >= edges[k]) level = 5 - k;
-      (void)tread;
       return rise * level;
     });
   } else if (name == "rocks") {
@@ -110,6 +113,14 @@ Board makeBoard(const std::string& name, unsigned seed) {
   }
   b.length = end + 0.2;
   return b;
+}
+
+double crossingLength(const HeightMap& map) {
+  double last = 0.12;  // the flat board's
+  for (int i = 0; i < map.rows(); ++i)
+    for (int j = 0; j < map.cols(); ++j)
+      if (map.at(i, j) != 0.0) last = std::max(last, map.origin().x() + j * map.resolution());
+  return last + 0.2;
 }
 
 HeightMap withBumps(const HeightMap& map, double amplitude, unsigned seed) {

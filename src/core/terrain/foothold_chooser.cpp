@@ -27,12 +27,27 @@ double flatnessDeviation(const HeightMap& map, const Eigen::Vector2d& p, double 
   return worst;
 }
 
+bool inGap(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& o) {
+  const double h = map.height(p) + o.gap_depth;
+  const int steps = std::max(1, static_cast<int>(std::ceil(o.gap_radius / (0.5 * map.resolution()))));
+  for (const Eigen::Vector2d axis : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)}) {
+    bool higher_before = false, higher_after = false;
+    for (int k = 1; k <= steps; ++k) {
+      const Eigen::Vector2d d = (o.gap_radius * k / steps) * axis;
+      higher_after = higher_after || map.height(p + d) > h;
+      higher_before = higher_before || map.height(p - d) > h;
+    }
+    if (higher_before && higher_after) return true;
+  }
+  return false;
+}
+
 bool isFlatFoothold(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& o) {
   if (map.empty()) return true;
   const double r = o.flat_radius;
   const Eigen::Vector2d g((map.height(p + Eigen::Vector2d(r, 0)) - map.height(p - Eigen::Vector2d(r, 0))) / (2 * r),
                           (map.height(p + Eigen::Vector2d(0, r)) - map.height(p - Eigen::Vector2d(0, r))) / (2 * r));
-  return g.norm() <= o.max_slope && flatnessDeviation(map, p, r) <= o.flat_tolerance;
+  return g.norm() <= o.max_slope && flatnessDeviation(map, p, r) <= o.flat_tolerance && !inGap(map, p, o);
 }
 
 std::optional<Eigen::Vector3d> chooseFoothold(const HeightMap& map, const Eigen::Vector2d& nominal,
