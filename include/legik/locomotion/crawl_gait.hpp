@@ -54,7 +54,7 @@ struct GaitTerrain {
   HeightMap map;
   FootholdOptions footholds;
   SwingClearance swing;
-  double max_pitch = 0.35;  // rad, the base pitch the gait may ask for (|·|)
+  double max_pitch = 0.15;  // rad, the base pitch the gait may ask for (|·|)
 };
 
 class CrawlGait {

@@ -30,6 +30,12 @@ struct FootholdOptions {
   // foothold (the foot could not leave it). Rocks (≤ 3 cm apart) are not gaps.
   double gap_radius = 0.06;       // m
   double gap_depth = 0.04;        // m
+  // A wall: ground higher by more than wall_height within wall_radius. A foot set down at a
+  // riser's base would catch the riser's corner with its sphere on the way down (measured on
+  // the mesa's 10.7 cm: the hind foot hung on the corner 1.2 cm past the edge). Rocks (≤ 3 cm)
+  // and the 3 cm steps are not walls.
+  double wall_radius = 0.035;     // m
+  double wall_height = 0.035;     // m
 };
 
 // Deviation of the ground within `radius` of p from the plane through h(p) with slope ∇h(p),
@@ -42,8 +48,8 @@ double flatnessDeviation(const HeightMap& map, const Eigen::Vector2d& p, double 
 // sides, in x or in y, within gap_radius (sampled every resolution/2).
 bool inGap(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& options);
 
-// Whether p is a foothold by the options' flatness, slope and gaps (reach and the caller's
-// test aside).
+// Whether p is a foothold by the options' flatness, slope, gaps and walls (reach and the
+// caller's test aside).
 bool isFlatFoothold(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& options);
 
 // The chosen foothold (x, y, ground height), or nullopt when no candidate in the window

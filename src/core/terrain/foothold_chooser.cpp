@@ -47,7 +47,8 @@ bool isFlatFoothold(const HeightMap& map, const Eigen::Vector2d& p, const Footho
   const double r = o.flat_radius;
   const Eigen::Vector2d g((map.height(p + Eigen::Vector2d(r, 0)) - map.height(p - Eigen::Vector2d(r, 0))) / (2 * r),
                           (map.height(p + Eigen::Vector2d(0, r)) - map.height(p - Eigen::Vector2d(0, r))) / (2 * r));
-  return g.norm() <= o.max_slope && flatnessDeviation(map, p, r) <= o.flat_tolerance && !inGap(map, p, o);
+  return g.norm() <= o.max_slope && flatnessDeviation(map, p, r) <= o.flat_tolerance && !inGap(map, p, o) &&
+         map.maxHeightWithin(p, o.wall_radius) <= map.height(p) + o.wall_height;
 }
 
 std::optional<Eigen::Vector3d> chooseFoothold(const HeightMap& map, const Eigen::Vector2d& nominal,
