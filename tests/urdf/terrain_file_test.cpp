@@ -67,7 +67,7 @@ TEST(TerrainFile, BadInputsGetOneLineErrors) {
   expectError(R"({"resolution": 0.1, "origin": [0, 0], "heights": [[0, null], [0, 0]]})",
               "heights[0][1] must be a finite number");
   expectError(R"({"resolution": 0.1, "origin": [0, 0], "heights": [[0, 1e400], [0, 0]]})", "not valid JSON");
-  expectError(R"({"resolution": 0.1, "origin": [0, 0], "heights": [[0, 1e5], [0, 0]]})", "heights[0][1] = 100000");
+  expectError(R"({"resolution": 0.1, "origin": [0, 0], "heights": [[0, 1e5], [0, 0]]})", "heights[0][1] = 1e+05 must be finite and within 1000 m");
   expectError(R"({"resolution": 0.1, "origin": [0, 0], "heights": [[0, 0]]})", "at least two rows");
   expectError(R"({"resolution": 0.1, "origin": [0, 0], "heights": [[0], [0]]})", "at least two numbers");
   expectError(R"({"resolution": 0.1, "origin": [0, 0], "heights": [[0, 0], [0, 0]], "friction": -1})", "'friction'");

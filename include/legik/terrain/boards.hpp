@@ -29,9 +29,10 @@ const std::vector<std::string>& boardNames();
 // Throws InvalidArgument naming the unknown board and the known ones. `seed` matters for rocks.
 Board makeBoard(const std::string& name, unsigned seed = 1);
 
-// Unmodelled bumps for `--map-error`: `map` plus tiles 4 cm on a side with heights uniform in
-// [−amplitude, amplitude] (seeded), over the map's grid (an empty map gets the grid of a flat
-// 2 m × 0.6 m board first). What the physics sees while the planner keeps `map`.
+// Unmodelled bumps for `--map-error`: `map` plus smooth bumps within ±amplitude (values uniform
+// in [−amplitude, amplitude] on a 4 cm lattice, seeded, joined by smoothstep), from x = 0.15 m
+// on (the robot starts on the ground the planner knows), over the map's grid (an empty map gets
+// a flat board's grid first). What the physics sees while the planner keeps `map`.
 // The `length` of a board given as a map (a terrain file): the x of its last non-zero height
 // (at least the flat board's 0.12 m) plus 0.2 m; for a built-in board, its length to a cell.
 double crossingLength(const HeightMap& map);

@@ -124,13 +124,32 @@ double crossingLength(const HeightMap& map) {
 }
 
 HeightMap withBumps(const HeightMap& map, double amplitude, unsigned seed) {
-  HeightMap base = map.empty() ? grid(1.4, [](double, double) { return 0.0; }) : map;
+  HeightMap base = map.empty() ? grid(0.9, [](double, double) { return 0.0; }) : map;
   if (!(amplitude > 0.0)) return base;
+  // Values uniform in [−a, a] on a 4 cm lattice, joined by smoothstep in x and y: bumps with no
+  // edges (the planner's edges are its own), each point within ±a. None behind x = 0.15 m,
+  // where the robot stands at the start on the ground the planner measured.
+  constexpr double kLattice = 0.04, kStart = 0.15;
   const double x0 = base.origin().x(), y0 = base.origin().y(), r = base.resolution();
-  const auto bumps = tiles(seed, x0, x0 + (base.cols() - 1) * r + r, y0, y0 + (base.rows() - 1) * r + r, 0.04, 0.04,
-                           -amplitude, amplitude);
+  const int nx = static_cast<int>(std::ceil((base.cols() - 1) * r / kLattice)) + 2;
+  const int ny = static_cast<int>(std::ceil((base.rows() - 1) * r / kLattice)) + 2;
+  std::mt19937 rng(seed);
+  std::vector<double> lattice(static_cast<size_t>(nx) * ny);
+  for (double& v : lattice) v = uniform(rng, -amplitude, amplitude);
+  const auto smooth = [](double u) { return u * u * (3 - 2 * u); };
   for (int i = 0; i < base.rows(); ++i)
-    for (int j = 0; j < base.cols(); ++j) base.at(i, j) += bumps(x0 + j * r, y0 + i * r);
+    for (int j = 0; j < base.cols(); ++j) {
+      const double x = x0 + j * r;
+      if (x < kStart) continue;
+      const double u = (x - x0) / kLattice, v = i * r / kLattice;
+      const int a = static_cast<int>(u), b = static_cast<int>(v);
+      const double su = smooth(u - a), sv = smooth(v - b);
+      const auto at = [&](int p, int q) { return lattice[static_cast<size_t>(q) * nx + p]; };
+      // Faded in over the first lattice cell past kStart, so the ground stays continuous.
+      const double fade = smooth(std::min(1.0, (x - kStart) / kLattice));
+      base.at(i, j) += fade * ((1 - sv) * ((1 - su) * at(a, b) + su * at(a + 1, b)) +
+                               sv * ((1 - su) * at(a, b + 1) + su * at(a + 1, b + 1)));
+    }
   return base;
 }
 
