@@ -126,7 +126,9 @@ TEST(FootholdChooser, NeverPicksAPointOverOrAtTheRimOfAGap) {
     // Over the trench's middle the window (±4 cm) may hold no flat point: no foothold then.
     // From either rim outwards one is always within reach (a rim plus the flat disc and the
     // one-cell ramp is 2.7 cm).
-    if (nx <= 0.25 || nx >= 0.30) ASSERT_TRUE(f.has_value()) << nx;
+    if (nx <= 0.25 || nx >= 0.30) {
+      ASSERT_TRUE(f.has_value()) << nx;
+    }
     if (!f) continue;
     EXPECT_GE(f->z(), -1e-12) << "a foothold in the trench";
     const double to_rim = f->x() < 0.25 ? 0.25 - f->x() : f->x() - 0.30;

@@ -38,6 +38,14 @@ double foreAftSlope(const FootPositions& feet) {
   return sxx > 1e-12 ? sxz / sxx : 0.0;
 }
 
+// The step-over's rise fraction: the terrain's, or 0.45 for a foot changing height by more
+// than 5 cm (the barrier, the mesa), so that it drops in 0.34 s rather than 0.23 s: measured on
+// the mesa with method 1, a 10.7 cm drop in 0.23 s unloaded the diagonal hind foot and the body
+// fell 4 cm onto it.
+double riseFraction(const GaitTerrain& terrain, const Eigen::Vector3d& start, const Eigen::Vector3d& target) {
+  return std::abs(target.z() - start.z()) > 0.05 ? std::max(terrain.swing.rise, 0.45) : terrain.swing.rise;
+}
+
 }  // namespace
 
 CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet)
@@ -122,7 +130,9 @@ void CrawlGait::chooseFootholds(const FootPositions& feet) {
 void CrawlGait::planApexes(int from) {
   for (int n = std::max(from, 0); n < schedule_.quarterCount(); ++n) {
     const int leg = schedule_.swingLeg(n);
-    apex_[n] = stepOverApex(terrain_.map, feet_[n][leg], feet_[n + 1][leg], terrain_.swing);
+    SwingClearance swing = terrain_.swing;
+    swing.rise = riseFraction(terrain_, feet_[n][leg], feet_[n + 1][leg]);
+    apex_[n] = stepOverApex(terrain_.map, feet_[n][leg], feet_[n + 1][leg], swing);
   }
 }
 
@@ -200,7 +210,8 @@ SwingTrajectory CrawlGait::swing(int quarter) const {
   const int leg = schedule_.swingLeg(quarter);
   if (on_terrain_)
     return SwingTrajectory::stepOver(feet_[quarter][leg], feet_[quarter + 1][leg], apex_[quarter],
-                                     schedule_.liftOffTime(quarter), schedule_.swingDuration(), terrain_.swing.rise);
+                                     schedule_.liftOffTime(quarter), schedule_.swingDuration(),
+                                     riseFraction(terrain_, feet_[quarter][leg], feet_[quarter + 1][leg]));
   return SwingTrajectory(feet_[quarter][leg], feet_[quarter + 1][leg], schedule_.parameters().lift_height,
                          schedule_.liftOffTime(quarter), schedule_.swingDuration());
 }

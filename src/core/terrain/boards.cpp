@@ -130,7 +130,7 @@ HeightMap withBumps(const HeightMap& map, double amplitude, unsigned seed) {
   // edges (the planner's edges are its own), each point within ±a. None behind x = 0.15 m,
   // where the robot stands at the start on the ground the planner measured.
   constexpr double kLattice = 0.04, kStart = 0.15;
-  const double x0 = base.origin().x(), y0 = base.origin().y(), r = base.resolution();
+  const double x0 = base.origin().x(), r = base.resolution();
   const int nx = static_cast<int>(std::ceil((base.cols() - 1) * r / kLattice)) + 2;
   const int ny = static_cast<int>(std::ceil((base.rows() - 1) * r / kLattice)) + 2;
   std::mt19937 rng(seed);
