@@ -5,7 +5,7 @@
 add_library(legik_fuzz_checks STATIC finite_kinematics.cpp)
 target_link_libraries(legik_fuzz_checks PUBLIC legik::core)
 
-foreach(target urdf_fuzzer robot_description_fuzzer)
+foreach(target urdf_fuzzer robot_description_fuzzer terrain_file_fuzzer)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE legik_fuzz_checks legik::urdf)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)

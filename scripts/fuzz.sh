@@ -13,15 +13,18 @@ seconds=${3:-240}
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-mkdir -p "$scratch/urdf" "$scratch/description" "$scratch/urdf.seeds" "$scratch/description.seeds"
+mkdir -p "$scratch/urdf" "$scratch/description" "$scratch/urdf.seeds" "$scratch/description.seeds" \
+  "$scratch/terrain" "$scratch/terrain.seeds"
 cp "$here"/robots/*/*.urdf "$here"/fuzz/seeds/urdf/* "$scratch/urdf.seeds/"
 cp "$here"/robots/littledog/*.robot.json "$here"/fuzz/seeds/description/* "$scratch/description.seeds/"
+cp "$here"/fuzz/seeds/terrain/* "$scratch/terrain.seeds/"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-for target in urdf description; do
+for target in urdf description terrain; do
   exe="$build/fuzz/${target/description/robot_description}_fuzzer"
+  [ "$target" = terrain ] && exe="$build/fuzz/terrain_file_fuzzer"
   echo "fuzz: $(basename "$exe"), $runs inputs (at most $seconds s)"
   # -timeout: an input taking over 10 s is a hang; -rss_limit_mb: a runaway allocation fails.
   "$exe" -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \

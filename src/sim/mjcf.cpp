@@ -156,8 +156,11 @@ std::string generateMjcf(const Model& model, const RobotDescription& robot, cons
     << "  </default>\n"
     << "  <worldbody>\n"
     << "    <light name=\"sun\" pos=\"0 -1 3\" dir=\"0 0.3 -1\" directional=\"true\"/>\n"
-    << "    <geom name=\"floor\" type=\"plane\" size=\"10 10 0.1\" pos=\"0 0 " << num(std::min(0.0, lowest))
-    << "\" material=\"grid\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\"" << num(friction)
+    << "    <geom name=\"floor\" type=\"plane\" size=\"10 10 0.1\""
+    // Under a height field the plane sits 1 mm below its lowest point: coplanar surfaces flicker
+    // in the renderer (z-fighting), and a trench must be open.
+    << (terrain ? " pos=\"0 0 " + num(std::min(0.0, lowest) - 0.001) + "\"" : std::string())
+    << " material=\"grid\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\"" << num(friction)
     << " 0.005 0.0001\"/>\n";
   if (terrain)
     o << "    <geom name=\"terrain\" type=\"hfield\" hfield=\"terrain\" pos=\"" << num(centre.x()) << " " << num(centre.y())

@@ -41,10 +41,10 @@ TEST(TerrainScene, MujocoHeightFieldIsThePlannersMapAtEveryGridPoint) {
     // 6e-8 of the elevation range (≤ 0.21 m here) is 1.3e-8 m; the ray's own arithmetic adds
     // rounding of order 1e-15. At grid points both surfaces pass through the same heights; a
     // row/column swap or a flipped axis would miss by centimetres.
-    for (int i = 3; i < map.rows(); i += 7)
-      for (int j = 5; j < map.cols(); j += 11) {
+    // Interior points only: a ray exactly on the field's outer boundary may pass beside it.
+    for (int i = 3; i < map.rows() - 1; i += 7)
+      for (int j = 5; j < map.cols() - 1; j += 11) {
         const double x = map.origin().x() + j * map.resolution(), y = map.origin().y() + i * map.resolution();
-        // Just inside the cell corner, where both surfaces are continuous, not on an edge's riser.
         ASSERT_NEAR(rayHeight(m, d, x, y), map.at(i, j), 1e-6) << name << " at (" << x << ", " << y << ")";
       }
   }

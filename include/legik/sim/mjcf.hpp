@@ -23,8 +23,8 @@ struct SceneOptions {
   double contact_dampratio = 1.0;
   // The ground (not owned; nullptr or empty: the flat floor alone). The scene gets a MuJoCo
   // height field "terrain" of the map's grid and extent, its elevation filled after compiling
-  // by fillHeightField (mujoco_robot.hpp); the floor plane drops to the map's lowest height
-  // when that is below 0 (a trench must be open).
+  // by fillHeightField (mujoco_robot.hpp); the floor plane drops 1 mm below the map's lowest
+  // height (and 0), so that a trench is open and the renderer does not flicker.
   const HeightMap* terrain = nullptr;
   double terrain_friction = -1.0;  // < 0: the floor's
 };

@@ -9,7 +9,8 @@ namespace legik {
 double flatnessDeviation(const HeightMap& map, const Eigen::Vector2d& p, double radius) {
   constexpr int kDirections = 16;
   const double h0 = map.height(p);
-  const int rings = std::max(1, static_cast<int>(std::ceil(radius / (0.5 * map.resolution()))));
+  // At most 64 rings: a grid finer than radius/32 is sampled more coarsely than its cells.
+  const int rings = static_cast<int>(std::clamp(std::ceil(radius / (0.5 * map.resolution())), 1.0, 64.0));
   // The plane's slope from the outer ring's opposite points: exact for a plane, and an edge
   // anywhere in the disc then shows as a deviation on one side or the other.
   const Eigen::Vector2d gx(radius, 0.0), gy(0.0, radius);
@@ -29,8 +30,8 @@ double flatnessDeviation(const HeightMap& map, const Eigen::Vector2d& p, double 
 
 bool inGap(const HeightMap& map, const Eigen::Vector2d& p, const FootholdOptions& o) {
   const double h = map.height(p) + o.gap_depth;
-  const int steps = std::max(1, static_cast<int>(std::ceil(o.gap_radius / (0.5 * map.resolution()))));
-  for (const Eigen::Vector2d axis : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)}) {
+  const int steps = static_cast<int>(std::clamp(std::ceil(o.gap_radius / (0.5 * map.resolution())), 1.0, 64.0));
+  for (const Eigen::Vector2d& axis : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)}) {
     bool higher_before = false, higher_after = false;
     for (int k = 1; k <= steps; ++k) {
       const Eigen::Vector2d d = (o.gap_radius * k / steps) * axis;

@@ -59,7 +59,8 @@ double HeightMap::maxHeightWithin(const Eigen::Vector2d& p, double radius) const
   double best = height(p);
   if (empty() || !(radius > 0.0)) return best;
   constexpr int kDirections = 16;
-  const int rings = std::max(1, static_cast<int>(std::ceil(radius / (0.5 * resolution_))));
+  // At most 64 rings: a grid finer than radius/32 is sampled more coarsely than its cells.
+  const int rings = static_cast<int>(std::clamp(std::ceil(radius / (0.5 * resolution_)), 1.0, 64.0));
   for (int r = 1; r <= rings; ++r) {
     const double rho = radius * r / rings;
     for (int k = 0; k < kDirections; ++k) {
