@@ -25,6 +25,14 @@ legik_cli_error(missing_robot "robot" walk --robot /nonexistent.json --out ${_ou
 legik_cli_error(unknown_option "--bogus" walk --bogus)
 legik_cli_error(unknown_control "unknown control mode 'bogus'" walk --control bogus --out ${_out})
 legik_cli_error(negative_joint_damping "torque joint damping must be finite and >= 0" walk --control torque --joint-damping -1 --out ${_out})
+legik_cli_error(unknown_terrain "unknown terrain board 'moon'" walk --terrain moon --out ${_out})
+legik_cli_error(map_error_without_terrain "--map-error needs --terrain" walk --map-error 0.01 --out ${_out})
+legik_cli_error(negative_map_error "--map-error must be in" walk --terrain rocks --map-error -0.01 --out ${_out})
+legik_cli_error(unknown_board_file "unknown terrain board" terrain moon --out ${_out}/moon.terrain.json)
+# `legik terrain` writes a board that `walk --terrain FILE` reads back (a bad copy fails here).
+add_test(NAME cli.terrain_file_round_trip
+         COMMAND sh -c "'$<TARGET_FILE:legik>' terrain rocks --seed 3 --out '${_out}/rocks3.terrain.json' && '$<TARGET_FILE:legik>' walk --terrain '${_out}/rocks3.terrain.json' --cycles 1 --no-figures --no-physics-floor --out '${_out}/rocks3'")
+set_tests_properties(cli.terrain_file_round_trip PROPERTIES PASS_REGULAR_EXPRESSION "terrain .*rocks3.terrain.json" TIMEOUT 600)
 # Torque mode runs end to end (a table, the CSV); it does not yet finish the cycle standing
 # (README, Torque control), so the command's exit is a fall, reported in one line.
 add_test(NAME cli.walk_torque
