@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   legik::cli::addCompareCommand(app);
   legik::cli::addRobustnessCommand(app);
   legik::cli::addSweepCommand(app);
+  legik::cli::addTerrainCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,6 @@
 #include "legik/sim/walk_simulation.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,13 +12,17 @@
 #include "legik/model/kinematics.hpp"
 #include "legik/locomotion/support_polygon.hpp"
 #include "legik/sim/leg_reach.hpp"
+#include "legik/terrain/boards.hpp"
+#include "legik/terrain/swing_clearance.hpp"
 
 namespace legik::sim {
 
 namespace {
 
-// The last part of a swing (as a fraction of it) in which a ground contact counts as its touch-down.
+// The part of a swing (from this fraction of it on) in which a ground contact counts as its
+// touch-down: torque mode on flat ground, and on terrain (where maps and edges make it likelier).
 constexpr double kEarlyTouchdownProgress = 0.75;
+constexpr double kEarlyTouchdownOnTerrain = 0.5;
 
 Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
@@ -149,7 +154,13 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   SceneOptions scene;
   scene.timestep = settings_.physics_dt;
   scene.floor_friction = settings_.floor_friction;
+  if (settings_.terrain)
+    physics_terrain_ = settings_.map_error > 0 ? withBumps(*settings_.terrain, settings_.map_error, settings_.map_error_seed)
+                                               : *settings_.terrain;
+  scene.terrain = &physics_terrain_;
+  scene.terrain_friction = settings_.terrain_friction;
   mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
+  if (!physics_terrain_.empty()) mujoco_->fillHeightField(physics_terrain_);
   if (settings_.control == ControlMode::Servo) {
     velocity_controller_ = std::make_unique<QuadrupedController>(model_, feet_, settings_.controller, settings_.gains);
     controller_ = velocity_controller_.get();
@@ -277,7 +288,15 @@ void WalkSimulation::settle() {
     for (const Eigen::Vector3d& f : feet) floor += 0.25 * f.z();
     gait.zmp_height = controller_->cog().z() - (floor - robot_.foot_radius);
   }
-  gait_ = std::make_unique<CrawlGait>(gait, feet, controller_->cog().head<2>());
+  if (settings_.terrain) {
+    GaitTerrain terrain;
+    terrain.map = *settings_.terrain;
+    terrain.swing.clearance = settings_.terrain_clearance;
+    terrain.swing.foot_radius = robot_.foot_radius;
+    gait_ = std::make_unique<CrawlGait>(gait, feet, controller_->cog().head<2>(), terrain);
+  } else {
+    gait_ = std::make_unique<CrawlGait>(gait, feet, controller_->cog().head<2>());
+  }
   cog_height_ = controller_->cog().z();
   end_time_ = gait_->schedule().endTime() + 0.5;
   t_ = gait_->startTime();  // 0, or the dynamic COG plan's lead-in before the first shift
@@ -323,15 +342,36 @@ bool WalkSimulation::tick() {
   refs.stance = phase.stance;
   refs.swing_leg = phase.kind == PhaseKind::Swing ? phase.swing_leg : -1;
   if (refs.swing_leg >= 0) refs.swing = gait_->foot(refs.swing_leg, t_);
+  // Early touch-down: a swing foot that meets the ground before its swing ends has landed. It
+  // stands from then on (latched until the swing phase ends, so it does not flip back while its
+  // load is still small) instead of being pressed along the rest of its path through the ground.
+  // On terrain from mid-swing on (a map too low, an edge); in torque mode on flat ground in the
+  // last quarter (the spline is followed within millimetres, the ground is not; the load ramps in
+  // from 0, loadShares). Servo mode on flat ground keeps the paper's schedule.
+  const int landed_early = early_leg_;  // last tick's: the swing that just ended may have landed early
+  if (phase.kind != PhaseKind::Swing || phase.swing_leg != early_leg_) early_leg_ = -1;
+  const double early_from = gait_->onTerrain() ? kEarlyTouchdownOnTerrain
+                            : torque_controller_ ? kEarlyTouchdownProgress
+                                                 : std::numeric_limits<double>::infinity();
+  if (refs.swing_leg >= 0 && early_leg_ < 0 && phase.progress >= early_from &&
+      forces_[refs.swing_leg] >= settings_.touchdown_force) {
+    early_leg_ = refs.swing_leg;
+    ++early_touchdowns_;
+  }
+  if (early_leg_ >= 0) {
+    refs.stance[early_leg_] = true;
+    refs.swing_leg = -1;
+  }
   // A swing that ended without touching down: the leg stays unconstrained and keeps
   // descending slowly until its contact force confirms the touch-down (or the next swing).
-  if (previous_swing_ >= 0 && refs.swing_leg != previous_swing_ && forces_[previous_swing_] < settings_.touchdown_force) {
+  const bool swing_ended = previous_swing_ >= 0 && !(phase.kind == PhaseKind::Swing && phase.swing_leg == previous_swing_);
+  if (swing_ended && previous_swing_ != landed_early && forces_[previous_swing_] < settings_.touchdown_force) {
     late_leg_ = previous_swing_;
     late_target_ = gait_->foot(late_leg_, t_).position;
     late_since_ = t_;
   }
   if (late_leg_ >= 0) {
-    if (forces_[late_leg_] >= settings_.touchdown_force || refs.swing_leg >= 0) {
+    if (forces_[late_leg_] >= settings_.touchdown_force || phase.kind == PhaseKind::Swing) {
       late_leg_ = -1;
     } else {
       refs.stance[late_leg_] = false;
@@ -341,22 +381,14 @@ bool WalkSimulation::tick() {
       refs.swing.acceleration.setZero();
     }
   }
-  // Torque mode: a swing foot that meets the ground before its swing ends (its spline is followed
-  // within millimetres, the ground is not) becomes a stance foot at once, its load ramped in from 0
-  // (loadShares); otherwise its swing task would keep pushing it along a path through the floor.
-  // Latched until the swing phase ends, so the foot does not flip back while its load is still 0.
-  if (phase.kind != PhaseKind::Swing || phase.swing_leg != touched_early_) touched_early_ = -1;
-  if (torque_controller_ && refs.swing_leg >= 0 && refs.swing_leg == phase.swing_leg &&
-      phase.progress >= kEarlyTouchdownProgress && forces_[refs.swing_leg] >= settings_.touchdown_force)
-    touched_early_ = refs.swing_leg;
-  if (touched_early_ >= 0 && refs.swing_leg == touched_early_) {
-    refs.stance[touched_early_] = true;
-    refs.swing_leg = -1;
-  }
   refs.cog = gait_->cog(t_);
   refs.cog_height = cog_height_;
+  if (gait_->onTerrain()) {  // the body follows the ground the feet stand on
+    refs.cog_height += gait_->cogHeightOffset(t_);
+    refs.base_orientation = Eigen::AngleAxisd(gait_->basePitch(t_), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  }
   const bool lift_off = phase.kind == PhaseKind::Swing && phase.swing_leg != previous_swing_;
-  if (phase.kind == PhaseKind::Swing) {
+  if (phase.kind == PhaseKind::Swing && refs.swing_leg == phase.swing_leg) {
     // The swing spline starts at the planned foothold; the foot's sphere has rolled a little
     // since. Blending the measured offset out with a minimum-jerk profile makes the swing
     // task start exactly where the foot is, so (24) asks for no jump at the 4→3 switch.
@@ -456,9 +488,38 @@ WalkMetrics WalkSimulation::run() {
     metrics.end = end;
   }
   metrics.planned_distance = gait_->plannedForwardDistance(settings_.gait.cycles);
+  if (gait_->onTerrain()) terrainMetrics(metrics);
   metrics.wall_time = wall;
   metrics.real_time_factor = (settings_.settle_time + t_) / wall;
   return metrics;
+}
+
+void WalkSimulation::terrainMetrics(WalkMetrics& m) const {
+  // Swing samples more than this far (xy) from their swing's lift-off and touch-down points:
+  // nearer, the foot is leaving or reaching the ground, and its clearance is ~0 by design.
+  constexpr double kNearFoothold = 0.02;
+  const double r = robot_.foot_radius;
+  double actual = std::numeric_limits<double>::infinity(), planned = actual;
+  for (size_t a = 0; a < log_.size();) {
+    const int leg = log_[a].swing_leg;
+    size_t b = a + 1;
+    while (b < log_.size() && log_[b].swing_leg == leg && !log_[b].lift_off) ++b;
+    if (leg >= 0) {
+      const Eigen::Vector2d up = log_[a].foot[leg].head<2>(), down = log_[b - 1].foot[leg].head<2>();
+      for (size_t k = a; k < b; ++k) {
+        const Eigen::Vector3d& f = log_[k].foot[leg];
+        if ((f.head<2>() - up).norm() > kNearFoothold && (f.head<2>() - down).norm() > kNearFoothold)
+          actual = std::min(actual, footClearance(physics_terrain_, f, r));
+        const Eigen::Vector3d& d = log_[k].foot_desired[leg];
+        if ((d.head<2>() - up).norm() > kNearFoothold && (d.head<2>() - down).norm() > kNearFoothold)
+          planned = std::min(planned, footClearance(physics_terrain_, d, r));
+      }
+    }
+    a = b;
+  }
+  m.early_touchdowns = early_touchdowns_;
+  if (std::isfinite(actual)) m.min_swing_clearance = actual;
+  if (std::isfinite(planned)) m.min_planned_swing_clearance = planned;
 }
 
 double WalkSimulation::replayTorques() const {
