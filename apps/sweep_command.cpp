@@ -3,17 +3,16 @@
 // walking: a terminal table, <out>/sweep.csv, <out>/sweep.json and a figure (speed against
 // success, distance ratio, COG error, foot slip).
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "commands.hpp"
 #include "legik/error.hpp"
+#include "legik/sim/parallel_for.hpp"
 #include "walk_options.hpp"
 
 namespace legik::cli {
@@ -179,19 +178,13 @@ void addSweepCommand(CLI::App& app) {
             p.stride = stride;
             points.push_back(p);
           }
-    std::cout << "legik sweep: " << robot.name << ", " << points.size() << " walks of " << o->cycles << " cycles, COG plan "
+    const std::string length = !o->terrain.empty() && !o->cycles_given ? "the cycles that cross the " + o->terrain + " board"
+                                                                       : std::to_string(o->cycles) + " cycles";
+    std::cout << "legik sweep: " << robot.name << ", " << points.size() << " walks of " << length << ", COG plan "
               << o->cog_plan << "\n";
     std::cout.flush();
     // Walks are independent: a pool of workers takes the next grid point until none is left.
-    const int count = static_cast<int>(points.size());
-    const int workers = std::max(1, std::min(count, *threads > 0 ? *threads : static_cast<int>(std::thread::hardware_concurrency())));
-    std::atomic<int> next{0};
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w)
-      pool.emplace_back([&] {
-        for (int i = next++; i < count; i = next++) runPoint(robot, *o, points[i]);
-      });
-    for (std::thread& t : pool) t.join();
+    sim::parallelFor(static_cast<int>(points.size()), *threads, [&](int i) { runPoint(robot, *o, points[i]); });
 
     std::filesystem::create_directories(o->out);
     nlohmann::json all = nlohmann::json::array();

@@ -6,9 +6,9 @@
 #include <functional>
 #include <limits>
 #include <numbers>
-#include <thread>
 
 #include "legik/error.hpp"
+#include "legik/sim/parallel_for.hpp"
 #include "legik/locomotion/gait_schedule.hpp"
 
 namespace legik::sim {
@@ -45,21 +45,6 @@ bool walksWithoutFalling(const RobotDescription& robot, const WalkSettings& sett
   return !walk.run().fell;
 }
 
-namespace {
-
-// Runs jobs 0..count−1 on `threads` workers.
-void parallelFor(int count, int threads, const std::function<void(int)>& job) {
-  const int workers = std::max(1, std::min(count, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w)
-    pool.emplace_back([&] {
-      for (int i = next++; i < count; i = next++) job(i);
-    });
-  for (std::thread& t : pool) t.join();
-}
-
-}  // namespace
 
 RobustnessReport measureRobustness(const RobotDescription& robot, const WalkSettings& base,
                                    const RobustnessSettings& study) {
