@@ -178,6 +178,7 @@ const std::vector<MetricField>& metricFields() {
       LEGIK_METRIC(min_swing_clearance),
       LEGIK_METRIC(min_planned_swing_clearance),
       LEGIK_METRIC(early_touchdowns),
+      LEGIK_METRIC(physics_warnings),
       LEGIK_METRIC(end),
       LEGIK_METRIC(leg_names),
       LEGIK_METRIC(knee_joints),

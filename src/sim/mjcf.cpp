@@ -146,7 +146,16 @@ std::string generateMjcf(const Model& model, const RobotDescription& robot, cons
       << num(half.x()) << " " << num(half.y()) << " " << num(span) << " 0.02\"/>\n";
   }
   const double terrain_friction = options.terrain_friction > 0 ? options.terrain_friction : friction;
-  o << "  </asset>\n"
+  o << "  </asset>\n";
+  if (terrain) {
+    // A sphere on a height field makes up to 50 contacts (MuJoCo's mjMAXCONPAIR, one per nearby
+    // triangle prism), a sphere on the plane one: MuJoCo 2.2's default buffer of 100 contacts
+    // overflowed with four feet on the rocks, and a full buffer silently drops contacts (measured:
+    // "contact buffer is full" during terrain walks). Condim 3 with pyramidal cones: 4 rows each.
+    const int contacts = static_cast<int>(robot.legs.size()) * (50 + 1) + 16;
+    o << "  <size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts << "\"/>\n";
+  }
+  o
     << "  <default>\n"
     << "    <geom contype=\"0\" conaffinity=\"0\"/>\n"
     << "    <default class=\"visual\"><geom group=\"1\" rgba=\"0.85 0.55 0.2 1\" mass=\"0\"/></default>\n"

@@ -157,6 +157,12 @@ void MujocoRobot::footNormalForces(Eigen::Ref<Eigen::VectorXd> forces) const {
   }
 }
 
+int MujocoRobot::warningCount() const {
+  int count = 0;
+  for (int i = 0; i < mjNWARNING; ++i) count += d_->warning[i].number;
+  return count;
+}
+
 void MujocoRobot::fillHeightField(const HeightMap& map) const {
   const int id = mj_name2id(m_, mjOBJ_HFIELD, "terrain");
   if (id < 0) throw ModelError("MuJoCo scene: no height field 'terrain' to fill");

@@ -104,6 +104,7 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"min_swing_clearance_m", m.min_swing_clearance},
                  {"min_planned_swing_clearance_m", m.min_planned_swing_clearance},
                  {"early_touchdowns", m.early_touchdowns},
+                 {"physics_warnings", m.physics_warnings},
                  {"end", m.end},
                  {"legs", m.leg_names},
                  {"knee_joints", m.knee_joints},
@@ -154,6 +155,7 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
                                                   : fixed(1e3 * m.min_swing_clearance, 1) + " / " + fixed(1e3 * m.min_planned_swing_clearance, 1);
        }},
       {"early touch-downs", [](const WalkMetrics& m) { return std::to_string(m.early_touchdowns); }},
+      {"MuJoCo warnings", [](const WalkMetrics& m) { return std::to_string(m.physics_warnings); }},
       {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},
       {"wall / physics floor", [&](const WalkMetrics& m) { return m.floor_ratio > 0 ? fixed(m.floor_ratio, 2) : std::string("-"); }},
   };

@@ -489,6 +489,7 @@ WalkMetrics WalkSimulation::run() {
   }
   metrics.planned_distance = gait_->plannedForwardDistance(settings_.gait.cycles);
   if (gait_->onTerrain()) terrainMetrics(metrics);
+  metrics.physics_warnings = mujoco_->warningCount();
   metrics.wall_time = wall;
   metrics.real_time_factor = (settings_.settle_time + t_) / wall;
   return metrics;

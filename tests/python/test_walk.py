@@ -30,6 +30,7 @@ SUMMARY_KEYS = {
     "gait_rejected_measurements": "gait_rejected_measurements", "gait_smallest_margin_m": "gait_smallest_margin",
     "min_swing_clearance_m": "min_swing_clearance", "min_planned_swing_clearance_m": "min_planned_swing_clearance",
     "early_touchdowns": "early_touchdowns",
+    "physics_warnings": "physics_warnings",
     "end": "end", "legs": "leg_names", "knee_joints": "knee_joints",
 }
 TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}

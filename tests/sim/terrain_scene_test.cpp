@@ -2,6 +2,7 @@
 // own ray casting as the oracle), and a short walk on a board.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "legik/sim/mjcf.hpp"
@@ -48,6 +49,34 @@ TEST(TerrainScene, MujocoHeightFieldIsThePlannersMapAtEveryGridPoint) {
         ASSERT_NEAR(rayHeight(m, d, x, y), map.at(i, j), 1e-6) << name << " at (" << x << ", " << y << ")";
       }
   }
+}
+
+TEST(TerrainScene, FeetOnTheRocksKeepEveryContact) {
+  // A sphere on a height field makes one contact per nearby triangle prism (up to 50), so four
+  // feet on the rocks can pass MuJoCo 2.2's default buffer of 100 contacts, which then drops
+  // contacts and warns (mjWARN_CONTACTFULL). The robot, unpowered, is dropped with its feet a
+  // few centimetres into the rock field and falls onto it: every contact must fit.
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  const Model model = robot.buildModel();
+  const HeightMap map = makeBoard("rocks", 1).map;
+  SceneOptions scene;
+  scene.terrain = &map;
+  MujocoRobot mj(model, robot, generateMjcf(model, robot, scene));
+  mj.fillHeightField(map);
+  mjModel* m = mj.mjModelPtr();
+  mjData* d = mj.mjDataPtr();
+  mj_resetDataKeyframe(m, d, 0);
+  d->qpos[0] = 0.4;    // the middle of the field (x in [0.2, 0.6] m)
+  d->qpos[2] -= 0.02;  // feet 2 cm into the rocks: a hard landing, many triangles touched
+  int most = 0;
+  for (int step = 0; step < 500; ++step) {
+    mj_step(m, d);
+    most = std::max(most, d->ncon);
+  }
+  EXPECT_EQ(d->warning[mjWARN_CONTACTFULL].number, 0) << "contacts at most " << most << ", buffer " << m->nconmax;
+  EXPECT_EQ(d->warning[mjWARN_CNSTRFULL].number, 0);
+  EXPECT_GE(m->nconmax, most);
+  EXPECT_GT(most, 4);  // the feet did land (more than one contact each somewhere)
 }
 
 TEST(TerrainScene, FlatBoardWalkOneCycleMethod3) {

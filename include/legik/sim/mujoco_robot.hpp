@@ -58,6 +58,8 @@ class MujocoRobot {
   void setTorques(const Eigen::Ref<const Eigen::VectorXd>& tau) const;
   // Normal force of the floor on each foot (legik leg order), from the contacts.
   void footNormalForces(Eigen::Ref<Eigen::VectorXd> forces) const;
+  // How many warnings MuJoCo has raised on this data since it was made (all kinds, mjNWARNING).
+  int warningCount() const;
 
   // Fills the scene's height field "terrain" (generateMjcf with SceneOptions::terrain) with
   // `map`, normalized to [0, 1] over the field's elevation range (row r of MuJoCo's field is

@@ -84,6 +84,9 @@ struct WalkMetrics {
   double min_swing_clearance = std::numeric_limits<double>::quiet_NaN();          // m
   double min_planned_swing_clearance = std::numeric_limits<double>::quiet_NaN();  // m
   int early_touchdowns = 0;
+  // Warnings MuJoCo raised during the run (a full contact or constraint buffer, an unstable
+  // acceleration, ...): each means the physics itself degraded, so a nonzero count is reported.
+  int physics_warnings = 0;
   std::string end = "finished";                     // "finished" or "fell at t = … s"
   // The run's own names (leg order), so that figures never assume LittleDog's.
   std::vector<std::string> leg_names, knee_joints;
