@@ -35,12 +35,19 @@ Eigen::MatrixXd wrenchMap(const std::vector<Eigen::Vector3d>& points) {
   return A;
 }
 
+// Three draws in order (the arguments of one call are evaluated in an unspecified order, which
+// gcc and clang choose differently: the same seed would give the two builds different data).
+Eigen::Vector3d draw3(std::uniform_real_distribution<double>& u, std::mt19937& rng) {
+  const double x = u(rng), y = u(rng), z = u(rng);
+  return {x, y, z};
+}
+
 // Feet of a small quadruped ~0.14 m below its base, jittered.
 std::vector<Eigen::Vector3d> feet(int k, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-0.02, 0.02);
   const Eigen::Vector3d corners[4] = {{0.1, 0.07, -0.14}, {0.1, -0.07, -0.14}, {-0.1, 0.07, -0.14}, {-0.1, -0.07, -0.14}};
   std::vector<Eigen::Vector3d> p;
-  for (int i = 0; i < k; ++i) p.push_back(corners[i] + Eigen::Vector3d(u(rng), u(rng), 0.2 * u(rng)));
+  for (int i = 0; i < k; ++i) p.push_back(corners[i] + Eigen::Vector3d(1.0, 1.0, 0.2).cwiseProduct(draw3(u, rng)));
   return p;
 }
 
@@ -49,7 +56,8 @@ Eigen::VectorXd wrench(double x, double y, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
   const Eigen::Vector3d weight(0, 0, 2.5 * 9.81), cog(x, y, 0.0);
   Eigen::VectorXd b(6);
-  b << weight + 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng)), cog.cross(weight) + 0.02 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+  const Eigen::Vector3d force_noise = draw3(u, rng), moment_noise = draw3(u, rng);
+  b << weight + 0.3 * force_noise, cog.cross(weight) + 0.02 * moment_noise;
   return b;
 }
 
@@ -179,25 +187,38 @@ TEST(ContactForceDistribution, ZeroShareCarriesNothing) {
   EXPECT_TRUE(pushing(f));
 }
 
-// The tangential weight keeps the forces near the cone axis: standing, the weighted solution's
-// largest ‖f_xy‖ / f_z drops as w_t grows (each foot's tangential force is the least that the
-// wrench needs), and at w_t = 10 lies well inside μ = 0.5.
+// The tangential weight keeps the forces near the cone axis. For minimizers f_1, f_2 of
+// w T(f) + N(f) over the same feasible set (T = Σ‖f_xy‖², N = Σ f_z²) at weights w_1 < w_2,
+// adding w_1 T_1 + N_1 ≤ w_1 T_2 + N_2 and w_2 T_2 + N_2 ≤ w_2 T_1 + N_1 gives
+// (w_2 − w_1)(T_2 − T_1) ≤ 0: the total tangential load cannot grow with w_t. Checked on random
+// standing wrenches, with the largest ‖f_xy‖ / f_z at w_t = 10 well inside μ = 0.5.
 TEST(ContactForceDistribution, TangentialWeightNarrowsTheForces) {
   std::mt19937 rng(8);
-  const auto p = feet(4, rng);
-  const Eigen::MatrixXd A = wrenchMap(p);
-  const Eigen::VectorXd b = wrench(0.01, -0.01, rng);
   const Eigen::Vector4d shares = Eigen::Vector4d::Ones();
-  auto worstRatio = [&](double wt) {
-    ContactForceDistribution solver(4);
-    solver.setTangentialWeight(wt);
-    const Eigen::VectorXd f = solver.solve(A, b, shares);
+  int narrowed = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const auto p = feet(4, rng);
+    const Eigen::MatrixXd A = wrenchMap(p);
+    const Eigen::VectorXd b = wrench(0.01, -0.01, rng);
+    auto solve = [&](double wt) {
+      ContactForceDistribution solver(4);
+      solver.setTangentialWeight(wt);
+      return Eigen::VectorXd(solver.solve(A, b, shares));
+    };
+    auto tangential = [](const Eigen::VectorXd& f) {
+      double t = 0;
+      for (int i = 0; i < 4; ++i) t += f.segment<2>(3 * i).squaredNorm();
+      return t;
+    };
+    const Eigen::VectorXd f1 = solve(1.0), f10 = solve(10.0);
+    ASSERT_TRUE(pushing(f1) && pushing(f10)) << "trial " << trial;
+    EXPECT_LE(tangential(f10), tangential(f1) * (1 + 1e-9)) << "trial " << trial;
+    if (tangential(f10) < 0.99 * tangential(f1)) ++narrowed;
     double worst = 0;
-    for (int i = 0; i < 4; ++i) worst = std::max(worst, f.segment<2>(3 * i).norm() / f[3 * i + 2]);
-    return worst;
-  };
-  EXPECT_LT(worstRatio(10.0), worstRatio(1.0));
-  EXPECT_LT(worstRatio(10.0), 0.5);
+    for (int i = 0; i < 4; ++i) worst = std::max(worst, f10.segment<2>(3 * i).norm() / f10[3 * i + 2]);
+    EXPECT_LT(worst, 0.5) << "trial " << trial;
+  }
+  EXPECT_GT(narrowed, 25) << "the weight made a difference in most trials";
 }
 
 TEST(ContactForceDistribution, AllocatesNothingAcrossContactChanges) {
