@@ -24,17 +24,23 @@ double rayHeight(const mjModel* m, const mjData* d, double x, double y) {
   return 1.0 - distance;
 }
 
+// LittleDog's scene over `map`, its height field filled: what WalkSimulation builds.
+std::unique_ptr<MujocoRobot> terrainScene(const Model& model, const RobotDescription& robot, const HeightMap& map) {
+  SceneOptions scene;
+  scene.terrain = &map;
+  auto mj = std::make_unique<MujocoRobot>(model, robot, generateMjcf(model, robot, scene));
+  mj->fillHeightField(map);
+  return mj;
+}
+
 TEST(TerrainScene, MujocoHeightFieldIsThePlannersMapAtEveryGridPoint) {
   const RobotDescription robot = RobotDescription::load(kLittleDog);
   const Model model = robot.buildModel();
   for (const char* name : {"rocks", "gap", "mesa"}) {
     const HeightMap map = makeBoard(name, 5).map;
-    SceneOptions scene;
-    scene.terrain = &map;
-    MujocoRobot mj(model, robot, generateMjcf(model, robot, scene));
-    mj.fillHeightField(map);
-    mjModel* m = mj.mjModelPtr();
-    mjData* d = mj.mjDataPtr();
+    const std::unique_ptr<MujocoRobot> mj = terrainScene(model, robot, map);
+    mjModel* m = mj->mjModelPtr();
+    mjData* d = mj->mjDataPtr();
     // Move the robot far away so that rays hit only the ground.
     d->qpos[0] = 50.0;
     mj_forward(m, d);
@@ -59,12 +65,9 @@ TEST(TerrainScene, FeetOnTheRocksKeepEveryContact) {
   const RobotDescription robot = RobotDescription::load(kLittleDog);
   const Model model = robot.buildModel();
   const HeightMap map = makeBoard("rocks", 1).map;
-  SceneOptions scene;
-  scene.terrain = &map;
-  MujocoRobot mj(model, robot, generateMjcf(model, robot, scene));
-  mj.fillHeightField(map);
-  mjModel* m = mj.mjModelPtr();
-  mjData* d = mj.mjDataPtr();
+  const std::unique_ptr<MujocoRobot> mj = terrainScene(model, robot, map);
+  mjModel* m = mj->mjModelPtr();
+  mjData* d = mj->mjDataPtr();
   mj_resetDataKeyframe(m, d, 0);
   d->qpos[0] = 0.4;    // the middle of the field (x in [0.2, 0.6] m)
   d->qpos[2] -= 0.02;  // feet 2 cm into the rocks: a hard landing, many triangles touched
