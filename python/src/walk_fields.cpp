@@ -38,6 +38,14 @@ SettingField setting(std::string name, S WalkSettings::*outer, T S::*field) {
           [name, outer, field](WalkSettings& s, py::handle v) { s.*outer.*field = castSetting<T>(name, v); }};
 }
 
+// A WalkSettings choice given by its CLI name ("zmp", "dynamics"): read back as that name, parsed
+// (one-line InvalidArgument naming the text) when set.
+template <class E>
+SettingField choice(std::string name, E WalkSettings::*field, const char* (*name_of)(E), E (*parse)(const std::string&)) {
+  return {name, [field, name_of](const WalkSettings& s) { return py::cast(std::string(name_of(s.*field))); },
+          [name, field, parse](WalkSettings& s, py::handle v) { s.*field = parse(castSetting<std::string>(name, v)); }};
+}
+
 // ------------------------------------------------------------------ log columns
 // How one field value lays out in the stacked array: its trailing shape and its scalars.
 template <class T>
@@ -136,6 +144,12 @@ const std::vector<SettingField>& settingFields() {
       setting("distortion_every", &WalkSettings::distortion_every),
       setting("floor_friction", &WalkSettings::floor_friction),
       setting("torque_joint_damping", &WalkSettings::torque_joint_damping),
+      setting("torque_load_ramp", &WalkSettings::torque_load_ramp),
+      choice("cog_plan", &WalkSettings::cog_plan, &sim::toString, &sim::parseCogPlan),
+      choice("servo_feedforward", &WalkSettings::servo_feedforward, &sim::toString, &sim::parseServoFeedforward),
+      setting("terrain_clearance", &WalkSettings::terrain_clearance),
+      setting("map_error", &WalkSettings::map_error),
+      setting("map_error_seed", &WalkSettings::map_error_seed),
   };
   return fields;
 }

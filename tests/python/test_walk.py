@@ -107,3 +107,22 @@ def test_walk_releases_the_gil(robot):
     # and the scheduler: the longest gap stays far below the walk's time.
     assert len(gaps) > 1000
     assert max(gaps) < 0.5 * timing["walk"], (max(gaps), timing["walk"])
+
+
+def test_fast_crawl_settings_walk_as_the_command_line(robot, cli, tmp_path):
+    # The dynamic COG plan and the servo feed-forward by name, as `legik walk --cog-plan zmp
+    # --feedforward dynamics` (the swing fraction given to both: the CLI's zmp default is 0.7).
+    requires_sim()
+    options = dict(period=2.5, swing_fraction=0.7, cog_plan="zmp", servo_feedforward="dynamics")
+    settings = legik.walk_settings(robot, "method3", 1, **options)
+    assert settings["cog_plan"] == "zmp" and settings["servo_feedforward"] == "dynamics"
+    walked = legik.walk(robot, "method3", 1, **options)
+    subprocess.run([cli, "walk", "--cycles", "1", "--period", "2.5", "--swing-fraction", "0.7", "--cog-plan", "zmp",
+                    "--feedforward", "dynamics", "--no-figures", "--robot", LITTLEDOG, "--out", str(tmp_path)],
+                   check=True, capture_output=True)
+    summary = json.loads((tmp_path / "summary.json").read_text())[0]
+    assert not walked["fell"]
+    for key in ("distance_m", "cog_xy_rms_m", "stance_slip_max", "peak_torque_nm"):
+        assert walked[SUMMARY_KEYS[key]] == summary[key], key
+    with pytest.raises(legik.InvalidArgument, match="bogus"):
+        legik.walk_settings(robot, cog_plan="bogus")
