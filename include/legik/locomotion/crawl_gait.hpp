@@ -130,7 +130,9 @@ class CrawlGait {
   void predictFrom(int from);
   // Terrain: moves nominal_ onto chosen footholds and plans the posture holds.
   void chooseFootholds(const FootPositions& feet);
-  void planApexes(int from);
+  // The step-over apexes of the swings of quarters [from, until) from feet_ (200 terrain samples
+  // each, so a re-plan redoes only the swings whose lift-off point it can change).
+  void planApexes(int from, int until);
   // A per-hold value (index n + 1 for the swing of quarter n, 0 before, Q + 1 after), held in
   // swings and moved by σ in shifts.
   double posture(const std::vector<double>& holds, double t) const;

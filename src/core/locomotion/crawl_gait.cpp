@@ -85,6 +85,7 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet, co
   cog_.requireMargin(0, nominal_);  // validation: the walk itself only degrades
   degradation_.smallest_margin = params.stability_margin;
   replan(-std::numeric_limits<double>::infinity(), feet);  // before the walk
+  if (on_terrain_) planApexes(0, schedule_.quarterCount());
   last_phase_ = -1;
 }
 
@@ -128,8 +129,8 @@ void CrawlGait::chooseFootholds(const FootPositions& feet) {
   }
 }
 
-void CrawlGait::planApexes(int from) {
-  for (int n = std::max(from, 0); n < schedule_.quarterCount(); ++n) {
+void CrawlGait::planApexes(int from, int until) {
+  for (int n = std::max(from, 0); n < std::min(until, schedule_.quarterCount()); ++n) {
     const int leg = schedule_.swingLeg(n);
     SwingClearance swing = terrain_.swing;
     swing.rise = riseFraction(terrain_, feet_[n][leg], feet_[n + 1][leg]);
@@ -186,7 +187,10 @@ void CrawlGait::replan(double t, const FootPositions& measured_feet) {
     degradation_.smallest_margin = std::min(degradation_.smallest_margin, margin);
   }
   std::swap(feet_, scratch_);
-  if (on_terrain_) planApexes(from);
+  // Each leg's first swing from quarter `from` on starts at its measured foot; every later one
+  // goes from nominal foothold to nominal foothold, as planned at construction. The swing order
+  // is a permutation: the next four quarters hold each leg's first swing.
+  if (on_terrain_) planApexes(from, from + 4);
 }
 
 bool CrawlGait::update(double t, const FootPositions& measured_feet) {
