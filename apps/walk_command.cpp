@@ -25,6 +25,7 @@ void addWalkCommand(CLI::App& app) {
               << " control, " << settings.gait.cycles
               << " cycles of " << settings.gait.period << " s, stride " << settings.gait.stride << " m";
     if (!o->terrain.empty()) std::cout << ", terrain " << o->terrain << (o->map_error > 0 ? ", map error " + std::to_string(o->map_error) + " m" : "");
+    if (settings.floor_friction >= 0) std::cout << ", ground friction " << settings.floor_friction;
     std::cout << "\n";
     const sim::WalkMetrics m = runAndSave(robot, settings, *o, toString(method));
     sim::writeSummaryJson(o->out + "/summary.json", {m});

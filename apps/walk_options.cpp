@@ -120,6 +120,10 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
       throw InvalidArgument("--map-error must be in [0, 0.05] m, got " + std::to_string(o.map_error));
     s.map_error = o.map_error;
     s.map_error_seed = o.seed;
+    // The file's friction is the ground's, the floor's around the grid as well as the grid's:
+    // MuJoCo takes the larger of two touching geoms' frictions, so a terrain geom of its own
+    // could only ever raise the feet's. --friction, given, overrides it (below).
+    if (board.friction >= 0) s.floor_friction = board.friction;
     if (o.clearance) {
       if (!std::isfinite(*o.clearance) || *o.clearance < 0 || *o.clearance > 0.1)
         throw InvalidArgument("--clearance must be in [0, 0.1] m, got " + std::to_string(*o.clearance));
@@ -176,6 +180,7 @@ Board loadTerrain(const std::string& name, unsigned seed) {
   b.name = name;
   b.map = std::move(file.map);
   b.length = crossingLength(b.map);
+  b.friction = file.friction;
   return b;
 }
 

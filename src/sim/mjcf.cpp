@@ -145,7 +145,6 @@ std::string generateMjcf(const Model& model, const RobotDescription& robot, cons
       << "    <hfield name=\"terrain\" nrow=\"" << terrain->rows() << "\" ncol=\"" << terrain->cols() << "\" size=\""
       << num(half.x()) << " " << num(half.y()) << " " << num(span) << " 0.02\"/>\n";
   }
-  const double terrain_friction = options.terrain_friction > 0 ? options.terrain_friction : friction;
   o << "  </asset>\n";
   if (terrain) {
     // A sphere on a height field makes up to 50 contacts (MuJoCo's mjMAXCONPAIR, one per nearby
@@ -174,7 +173,7 @@ std::string generateMjcf(const Model& model, const RobotDescription& robot, cons
   if (terrain)
     o << "    <geom name=\"terrain\" type=\"hfield\" hfield=\"terrain\" pos=\"" << num(centre.x()) << " " << num(centre.y())
       << " " << num(lowest) << "\" material=\"terrain\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\""
-      << num(terrain_friction) << " 0.005 0.0001\"/>\n";
+      << num(friction) << " 0.005 0.0001\"/>\n";
   w.body(0, 0);
   o << "  </worldbody>\n  <actuator>\n";
   const Eigen::VectorXd limits = robot.torqueLimits(model);

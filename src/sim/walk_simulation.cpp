@@ -158,7 +158,6 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     physics_terrain_ = settings_.map_error > 0 ? withBumps(*settings_.terrain, settings_.map_error, settings_.map_error_seed)
                                                : *settings_.terrain;
   scene.terrain = &physics_terrain_;
-  scene.terrain_friction = settings_.terrain_friction;
   mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
   if (!physics_terrain_.empty()) mujoco_->fillHeightField(physics_terrain_);
   if (settings_.control == ControlMode::Servo) {

@@ -33,6 +33,14 @@ legik_cli_error(unknown_board_file "unknown terrain board" terrain moon --out ${
 add_test(NAME cli.terrain_file_round_trip
          COMMAND sh -c "'$<TARGET_FILE:legik>' terrain rocks --seed 3 --out '${_out}/rocks3.terrain.json' && '$<TARGET_FILE:legik>' walk --terrain '${_out}/rocks3.terrain.json' --cycles 1 --no-figures --no-physics-floor --out '${_out}/rocks3'")
 set_tests_properties(cli.terrain_file_round_trip PROPERTIES PASS_REGULAR_EXPRESSION "terrain .*rocks3.terrain.json" TIMEOUT 600)
+# A terrain file's friction is the walk's ground friction (a 2 x 2 grid: the flat floor).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/icy.terrain.json [=[{"resolution": 0.1, "origin": [1, 1], "heights": [[0, 0], [0, 0]], "friction": 0.05}]=])
+add_test(NAME cli.terrain_file_friction
+         COMMAND sh -c "'$<TARGET_FILE:legik>' walk --terrain '${CMAKE_CURRENT_BINARY_DIR}/icy.terrain.json' --cycles 1 --no-figures --no-physics-floor --out '${_out}/icy'; true")
+set_tests_properties(cli.terrain_file_friction PROPERTIES PASS_REGULAR_EXPRESSION "icy.terrain.json, ground friction 0.05" TIMEOUT 600)
+add_test(NAME cli.friction_option_overrides_terrain_file
+         COMMAND sh -c "'$<TARGET_FILE:legik>' walk --terrain '${CMAKE_CURRENT_BINARY_DIR}/icy.terrain.json' --friction 0.9 --cycles 1 --no-figures --no-physics-floor --out '${_out}/icy09'; true")
+set_tests_properties(cli.friction_option_overrides_terrain_file PROPERTIES PASS_REGULAR_EXPRESSION "ground friction 0.9" TIMEOUT 600)
 # Torque mode runs end to end (a table, the CSV); it does not yet finish the cycle standing
 # (README, Torque control), so the command's exit is a fall, reported in one line.
 add_test(NAME cli.walk_torque

@@ -82,6 +82,37 @@ TEST(TerrainScene, FeetOnTheRocksKeepEveryContact) {
   EXPECT_GT(most, 4);  // the feet did land (more than one contact each somewhere)
 }
 
+TEST(TerrainScene, GroundFrictionIsEveryContactsFriction) {
+  // A terrain file's friction is the ground's (the grid's and the floor's around it). MuJoCo
+  // takes the larger of two geoms' frictions: a ground friction below the feet's would vanish
+  // unless the feet carry it too. MuJoCo's own contacts are the oracle, on the rocks' height
+  // field and on the plane beside it.
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  const Model model = robot.buildModel();
+  const HeightMap map = makeBoard("rocks", 2).map;
+  for (const double mu : {0.05, 2.5}) {
+    SceneOptions scene;
+    scene.terrain = &map;
+    scene.floor_friction = mu;
+    MujocoRobot mj(model, robot, generateMjcf(model, robot, scene));
+    mj.fillHeightField(map);
+    mjModel* m = mj.mjModelPtr();
+    mjData* d = mj.mjDataPtr();
+    for (const double x : {0.4, -0.1}) {  // on the rocks; on the floor plane (x < 0.2 m: no grid)
+      mj_resetDataKeyframe(m, d, 0);
+      d->qpos[0] = x;
+      d->qpos[2] += 0.05;  // dropped onto whatever is there
+      int touched = 0;
+      for (int step = 0; step < 300; ++step) {
+        mj_step(m, d);
+        for (int c = 0; c < d->ncon; ++c, ++touched)
+          ASSERT_EQ(d->contact[c].friction[0], mu) << "x = " << x << ", contact " << c;
+      }
+      EXPECT_GT(touched, 0) << "x = " << x;  // the feet landed
+    }
+  }
+}
+
 TEST(TerrainScene, FlatBoardWalkOneCycleMethod3) {
   // The terrain planner on the flat board: step-over swings, early-touch-down handling, and the
   // posture following (zero here) in a 6 s walk; it must walk as the flat gait does.

@@ -26,7 +26,6 @@ struct SceneOptions {
   // by fillHeightField (mujoco_robot.hpp); the floor plane drops 1 mm below the map's lowest
   // height (and 0), so that a trench is open and the renderer does not flicker.
   const HeightMap* terrain = nullptr;
-  double terrain_friction = -1.0;  // < 0: the floor's
 };
 
 std::string generateMjcf(const Model& model, const RobotDescription& robot, const SceneOptions& options = {});

@@ -84,7 +84,6 @@ struct WalkSettings {
   // gait. The physics gets the same map plus, with map_error > 0, unmodelled bumps of up to
   // ±map_error m (4 cm tiles, seeded by map_error_seed) that the planner does not know.
   std::shared_ptr<const HeightMap> terrain;
-  double terrain_friction = -1.0;  // < 0: the floor's
   double terrain_clearance = 0.01; // m, the swing foot's clearance over the ground between footholds
   double map_error = 0.0;
   unsigned map_error_seed = 1;

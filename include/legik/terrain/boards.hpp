@@ -23,6 +23,7 @@ struct Board {
   std::string name;
   HeightMap map;
   double length = 0.0;  // m of forward walk that crosses the board
+  double friction = -1.0;  // the ground's friction coefficient (a terrain file's); < 0: the robot's
 };
 
 const std::vector<std::string>& boardNames();
