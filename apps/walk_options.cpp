@@ -112,10 +112,10 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   s.controller.epsilon = o.epsilon;
   s.gait.cycles = o.cycles;
   if (!o.terrain.empty()) {
-    const Board board = loadTerrain(o.terrain, o.seed);
+    const Board board = loadBoard(o.terrain, o.seed);
     s.terrain = std::make_shared<const HeightMap>(board.map);
     // Enough cycles to cross the board, unless given.
-    if (!o.cycles_given) s.gait.cycles = std::max(1, static_cast<int>(std::ceil(board.length / (o.stride ? *o.stride : s.gait.stride) - 1e-9)));
+    if (!o.cycles_given) s.gait.cycles = crossingCycles(board, o.stride ? *o.stride : s.gait.stride);
     if (!std::isfinite(o.map_error) || o.map_error < 0 || o.map_error > 0.05)
       throw InvalidArgument("--map-error must be in [0, 0.05] m, got " + std::to_string(o.map_error));
     s.map_error = o.map_error;
@@ -168,20 +168,6 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions&
   s.validate();  // the gait itself, the control rate, the log's memory
   sim::requireSwingWithinReach(robot, robot.buildModel(), s.gait);
   return s;
-}
-
-Board loadTerrain(const std::string& name, unsigned seed) {
-  for (const std::string& known : boardNames())
-    if (name == known) return makeBoard(name, seed);
-  if (!std::filesystem::exists(name))
-    return makeBoard(name, seed);  // not a file either: the unknown-board error lists the boards
-  TerrainFile file = loadTerrainFile(name);
-  Board b;
-  b.name = name;
-  b.map = std::move(file.map);
-  b.length = crossingLength(b.map);
-  b.friction = file.friction;
-  return b;
 }
 
 sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettings& settings, const WalkOptions& o,

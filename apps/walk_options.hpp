@@ -47,9 +47,6 @@ BalanceMethod parseMethod(const std::string& name);
 sim::Push parsePush(const std::string& text);
 // The settings for a run of `method`; validates everything (InvalidArgument on bad values).
 sim::WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method);
-// A board by name or a terrain file by path: the map and the forward length that crosses it
-// (a file's: crossingLength). InvalidArgument / ModelError naming the text otherwise.
-Board loadTerrain(const std::string& name_or_file, unsigned seed);
 // Runs a walk, measures the physics floor, writes <out>/<name>.csv; returns the metrics.
 sim::WalkMetrics runAndSave(const RobotDescription& robot, const sim::WalkSettings& settings, const WalkOptions& o,
                             const std::string& name);

@@ -12,7 +12,8 @@ namespace py = pybind11;
 void bindModel(pybind11::module_& m);        // model_bindings.cpp: Model, Data, Configuration, kinematics
 void bindIk(pybind11::module_& m);           // ik_bindings.cpp: pseudo-inverse, tasks, resolvers, balance
 void bindLocomotion(pybind11::module_& m);   // locomotion_bindings.cpp: gait parameters, quadruped tick
-void bindUrdf(pybind11::module_& m);         // urdf_bindings.cpp: URDF models, robot descriptions
+void bindTerrain(pybind11::module_& m);      // terrain_bindings.cpp: height maps, the built-in boards
+void bindUrdf(pybind11::module_& m);         // urdf_bindings.cpp: URDF models, robot descriptions, terrain files
 void bindSim(pybind11::module_& m);          // sim_bindings.cpp: the MuJoCo walk
 
 }  // namespace legik::python

@@ -13,6 +13,7 @@ PYBIND11_MODULE(_legik, m) {
   legik::python::bindModel(m);
   legik::python::bindIk(m);
   legik::python::bindLocomotion(m);
+  legik::python::bindTerrain(m);
   legik::python::bindUrdf(m);
 #ifdef LEGIK_PYTHON_WITH_SIM
   legik::python::bindSim(m);

@@ -8,6 +8,8 @@
 #include "legik/error.hpp"
 #include "legik/sim/mjcf.hpp"
 #include "legik/sim/walk_simulation.hpp"
+#include "legik/terrain/boards.hpp"
+#include "legik/urdf/terrain_file.hpp"
 #include "walk_fields.hpp"
 
 namespace legik::python {
@@ -31,12 +33,33 @@ std::string knownSettings() {
   return names;
 }
 
-sim::WalkSettings makeSettings(const RobotDescription& robot, const py::handle& controller, int cycles,
-                               const py::kwargs& overrides) {
+// The terrain argument: a board's name or a *.terrain.json path (as `legik walk --terrain`), a
+// Board, or a HeightMap (crossed to its crossingLength).
+Board terrainBoard(const py::handle& terrain, unsigned seed) {
+  if (py::isinstance<Board>(terrain)) return terrain.cast<Board>();
+  if (py::isinstance<HeightMap>(terrain)) {
+    Board b;
+    b.name = "map";
+    b.map = terrain.cast<HeightMap>();
+    b.length = crossingLength(b.map);
+    return b;
+  }
+  const py::object fspath = py::module_::import("os").attr("fspath");
+  if (py::isinstance<py::str>(terrain) || py::hasattr(terrain, "__fspath__"))
+    return loadBoard(fspath(terrain).cast<std::string>(), seed);
+  throw py::type_error("walk: terrain must be a board name, a .terrain.json path, a Board or a HeightMap, not " +
+                       std::string(py::str(py::type::handle_of(terrain))));
+}
+
+// `cycles` None: 1 on the flat floor, the cycles that cross a terrain (as the CLI).
+sim::WalkSettings makeSettings(const RobotDescription& robot, const py::handle& controller, const py::object& cycles,
+                               const py::object& terrain, unsigned seed, const py::kwargs& overrides) {
   sim::WalkSettings s = sim::WalkSettings::forRobot(robot);
   s.controller.method = controllerMethod(controller);
-  if (cycles < 1) throw InvalidArgument("cycles must be at least 1, got " + std::to_string(cycles));
-  s.gait.cycles = cycles;
+  if (!cycles.is_none()) {
+    const int n = cycles.cast<int>();
+    if (n < 1) throw InvalidArgument("cycles must be at least 1, got " + std::to_string(n));
+  }
   for (auto [key, value] : overrides) {
     std::string name = py::str(key);
     if (name == "lambda_") name = "lambda";  // the attribute spelling (lambda is a Python keyword)
@@ -48,6 +71,16 @@ sim::WalkSettings makeSettings(const RobotDescription& robot, const py::handle& 
       }
     if (!found) throw InvalidArgument("walk: unknown setting '" + name + "' (known: " + knownSettings() + ")");
   }
+  s.gait.cycles = cycles.is_none() ? 1 : cycles.cast<int>();
+  if (!terrain.is_none()) {
+    const Board board = terrainBoard(terrain, seed);
+    s.terrain = std::make_shared<const HeightMap>(board.map);
+    if (cycles.is_none()) s.gait.cycles = crossingCycles(board, s.gait.stride);
+    // As `legik walk --seed`: one seed for the rocks and the bumps, unless given apart.
+    if (!overrides.contains("map_error_seed")) s.map_error_seed = seed;
+    // A terrain file's friction is the ground's, unless floor_friction is given.
+    if (board.friction >= 0 && !overrides.contains("floor_friction")) s.floor_friction = board.friction;
+  }
   s.validate();
   return s;
 }
@@ -56,13 +89,35 @@ py::dict settingsDict(const sim::WalkSettings& s) {
   py::dict d;
   d["controller"] = toString(s.controller.method);
   d["cycles"] = s.gait.cycles;
+  d["terrain"] = s.terrain ? py::cast(*s.terrain) : py::none();
   for (const SettingField& f : settingFields()) d[f.name.c_str()] = f.get(s);
   return d;
 }
 
-py::dict walk(const RobotDescription& robot, const py::object& controller, int cycles, bool physics_floor,
-              const py::kwargs& overrides) {
-  const sim::WalkSettings settings = makeSettings(robot, controller, cycles, overrides);
+// The planned footholds of a terrain walk (for plots): per swing, its quarter, leg, target and
+// step-over apex.
+py::dict footholds(const CrawlGait& gait) {
+  const int quarters = gait.schedule().quarterCount();
+  Eigen::VectorXi quarter(quarters), leg(quarters);
+  Eigen::MatrixXd position(quarters, 3);
+  Eigen::VectorXd apex(quarters);
+  for (int n = 0; n < quarters; ++n) {
+    quarter(n) = n;
+    leg(n) = gait.schedule().swingLeg(n);
+    position.row(n) = gait.nominalTarget(n).transpose();
+    apex(n) = gait.swing(n).apex();
+  }
+  py::dict d;
+  d["quarter"] = quarter;
+  d["leg"] = leg;
+  d["position"] = position;
+  d["apex"] = apex;
+  return d;
+}
+
+py::dict walk(const RobotDescription& robot, const py::object& controller, const py::object& cycles,
+              const py::object& terrain, unsigned seed, bool physics_floor, const py::kwargs& overrides) {
+  const sim::WalkSettings settings = makeSettings(robot, controller, cycles, terrain, seed, overrides);
   std::unique_ptr<sim::WalkSimulation> simulation;
   sim::WalkMetrics metrics;
   {
@@ -84,24 +139,29 @@ py::dict walk(const RobotDescription& robot, const py::object& controller, int c
   for (int j = 0; j < simulation->model().jointCount(); ++j) joints.push_back(simulation->model().jointName(j));
   out["joint_names"] = joints;
   out["settings"] = settingsDict(settings);
+  if (settings.terrain) out["footholds"] = footholds(simulation->gait());
   return out;
 }
 
 }  // namespace
 
 void bindSim(py::module_& m) {
-  m.def("walk", &walk, py::arg("robot"), py::arg("controller") = "method3", py::arg("cycles") = 1, py::kw_only(),
-        py::arg("physics_floor") = false,
+  m.def("walk", &walk, py::arg("robot"), py::arg("controller") = "method3", py::arg("cycles") = py::none(),
+        py::kw_only(), py::arg("terrain") = py::none(), py::arg("seed") = 1, py::arg("physics_floor") = false,
         "Walk the robot's crawl gait in MuJoCo (as `legik walk`) and return a dict: the WalkMetrics fields, "
         "'log' (the time series as numpy arrays, first axis the 500 Hz tick), 'joint_names' and 'settings'. "
         "controller: method1 | method2 | method3 | adaptive (or a BalanceMethod). Keyword settings override the "
         "robot's defaults (see walk_settings(robot)); physics_floor=True also times MuJoCo replaying the torques "
-        "alone. Releases the GIL while it runs.");
+        "alone. terrain: a board name (board_names()), a .terrain.json path, a Board or a HeightMap, as `legik "
+        "walk --terrain` (seed: the rocks' and map_error's); cycles None: 1, or the cycles that cross the terrain. "
+        "A terrain walk's dict also has 'footholds'. Releases the GIL while it runs.");
   m.def("walk_settings",
-        [](const RobotDescription& robot, const py::object& controller, int cycles, const py::kwargs& overrides) {
-          return settingsDict(makeSettings(robot, controller, cycles, overrides));
+        [](const RobotDescription& robot, const py::object& controller, const py::object& cycles,
+           const py::object& terrain, unsigned seed, const py::kwargs& overrides) {
+          return settingsDict(makeSettings(robot, controller, cycles, terrain, seed, overrides));
         },
-        py::arg("robot"), py::arg("controller") = "method3", py::arg("cycles") = 1,
+        py::arg("robot"), py::arg("controller") = "method3", py::arg("cycles") = py::none(), py::kw_only(),
+        py::arg("terrain") = py::none(), py::arg("seed") = 1,
         "the settings walk() would use, as a dict of its keyword names");
   m.def("standing_height", &sim::standingHeight, py::arg("model"), py::arg("robot"), py::arg("joints"),
         "base height at which the lowest foot sphere touches the floor, base level, joints at `joints`");

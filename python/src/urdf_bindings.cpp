@@ -2,8 +2,12 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <fstream>
+
 #include "bindings.hpp"
+#include "legik/error.hpp"
 #include "legik/urdf/robot_description.hpp"
+#include "legik/urdf/terrain_file.hpp"
 #include "legik/urdf/urdf_loader.hpp"
 
 namespace legik::python {
@@ -11,6 +15,17 @@ namespace legik::python {
 void bindUrdf(py::module_& m) {
   m.def("load_urdf", [](const std::string& path) { return urdf::loadModel(path); }, py::arg("path"),
         "a Model from a URDF file (raises ModelError naming the file and the problem)");
+
+  m.def("load_terrain", &loadBoard, py::arg("name_or_path"), py::arg("seed") = 1,
+        "a built-in board by name, else a *.terrain.json file as a Board (raises ModelError 'FILE: problem')");
+  m.def("save_terrain",
+        [](const HeightMap& map, const std::string& path, double friction) {
+          std::ofstream out(path);
+          if (!out) throw ModelError(path + ": cannot write the terrain file");
+          out << terrainFileText(map, friction);
+        },
+        py::arg("map"), py::arg("path"), py::arg("friction") = -1.0,
+        "writes `map` as a *.terrain.json file (friction < 0: none given)");
 
   py::class_<LegDescription>(m, "LegDescription")
       .def_readwrite("name", &LegDescription::name)

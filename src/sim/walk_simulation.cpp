@@ -109,6 +109,12 @@ void WalkSettings::validate() const {
     if (push.force.norm() > 1e4) throw InvalidArgument("walk: a push of more than 1e4 N is not a disturbance");
   }
   if (!std::isfinite(floor_friction)) throw InvalidArgument("walk: floor friction must be finite");
+  // Bumps of a few centimetres are a wrong map; 5 cm is half a LittleDog leg, no longer a map.
+  if (!std::isfinite(map_error) || map_error < 0 || map_error > 0.05)
+    throw InvalidArgument("walk: map error must be in [0, 0.05] m, got " + std::to_string(map_error));
+  if (map_error > 0 && !terrain) throw InvalidArgument("walk: a map error needs a terrain");
+  if (!std::isfinite(terrain_clearance) || terrain_clearance < 0 || terrain_clearance > 0.1)
+    throw InvalidArgument("walk: terrain clearance must be in [0, 0.1] m, got " + std::to_string(terrain_clearance));
   legik::validate(gait);
 
   // A swing the control rate cannot resolve is not tracked, it is skipped: the quintic swing

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -22,6 +23,20 @@ std::string num(double x) {
 }
 
 }  // namespace
+
+Board loadBoard(const std::string& name_or_path, unsigned seed) {
+  for (const std::string& known : boardNames())
+    if (name_or_path == known) return makeBoard(name_or_path, seed);
+  if (!std::filesystem::exists(name_or_path))
+    return makeBoard(name_or_path, seed);  // not a file either: the unknown-board error lists the boards
+  TerrainFile file = loadTerrainFile(name_or_path);
+  Board b;
+  b.name = name_or_path;
+  b.map = std::move(file.map);
+  b.length = crossingLength(b.map);
+  b.friction = file.friction;
+  return b;
+}
 
 TerrainFile loadTerrainFile(const std::string& path) {
   std::ifstream in(path);

@@ -38,6 +38,10 @@ Board makeBoard(const std::string& name, unsigned seed = 1);
 // (at least the flat board's 0.12 m) plus 0.2 m; for a built-in board, its length to a cell.
 double crossingLength(const HeightMap& map);
 
+// Gait cycles of `stride` that cross the board (at least 1). Throws InvalidArgument for a
+// stride that is not finite and > 0.
+int crossingCycles(const Board& board, double stride);
+
 HeightMap withBumps(const HeightMap& map, double amplitude, unsigned seed);
 
 }  // namespace legik

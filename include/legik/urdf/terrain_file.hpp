@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "legik/terrain/boards.hpp"
 #include "legik/terrain/height_map.hpp"
 
 namespace legik {
@@ -26,6 +27,10 @@ inline constexpr double kMaxTerrainHeights = 16e6;
 // beyond kMaxTerrainHeights.
 TerrainFile loadTerrainFile(const std::string& path);
 TerrainFile parseTerrainFile(const std::string& text, const std::string& path, double max_heights = kMaxTerrainHeights);
+// A built-in board by name (makeBoard; `seed` for the rocks), else the terrain file at that path
+// (its name the path, its length crossingLength, its friction the file's). Throws
+// InvalidArgument listing the boards for a name that is neither, ModelError for a bad file.
+Board loadBoard(const std::string& name_or_path, unsigned seed = 1);
 // The file's text for `map` (one row per line), readable by parseTerrainFile.
 std::string terrainFileText(const HeightMap& map, double friction = -1.0);
 

@@ -123,6 +123,13 @@ double crossingLength(const HeightMap& map) {
   return last + 0.2;
 }
 
+int crossingCycles(const Board& board, double stride) {
+  if (!std::isfinite(stride) || stride <= 0.0)
+    throw InvalidArgument("crossing cycles: stride must be finite and > 0, got " + std::to_string(stride));
+  // 1e-9: a length that is a whole number of strides (0.32 m / 0.08 m) is that many cycles.
+  return std::max(1, static_cast<int>(std::ceil(board.length / stride - 1e-9)));
+}
+
 HeightMap withBumps(const HeightMap& map, double amplitude, unsigned seed) {
   HeightMap base = map.empty() ? grid(0.9, [](double, double) { return 0.0; }) : map;
   if (!(amplitude > 0.0)) return base;
