@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "legik/error.hpp"
@@ -93,6 +94,65 @@ TEST(ZmpPreview, ZmpOfTheSolutionIsTheReference) {
   // Anticipation, the cart-table's signature: the COG moves before the ZMP does, toward where
   // the ZMP will go.
   EXPECT_GT(zmp.evaluate(0.45).position.x(), 1e-4);
+}
+
+TEST(ZmpPreview, AWindowedReSolveIsTheFullSolveUpToItsHorizon) {
+  // A 20 s reference of random steps (minimum-jerk, 0.3 s each, every 0.5 s); a second one
+  // equal to it before t = 5 s and redrawn after (a re-plan). Re-solving the second on the
+  // window [5 s, 5 s + 32/ω + 1 s] only must match its full solve wherever the horizon left
+  // is ≥ 32/ω (bound e^{−32} · max|p − p_b|), and beyond the window be the cart-table
+  // solution of the reference held at its last sample (its ZMP, by finite differences).
+  const double end = 20.0, h = 1e-3;
+  ZmpPreview full(kHeight, 0.0, end, h), windowed(kHeight, 0.0, end, h);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<Eigen::Vector2d> levels(42);
+  for (Eigen::Vector2d& l : levels) {
+    const double x = u(rng);
+    l = Eigen::Vector2d(x, u(rng));
+  }
+  auto stepped = [&](double t) {
+    const int i = std::clamp(static_cast<int>(t / 0.5), 0, 40);
+    const double s = minimumJerk((t - 0.5 * i) / 0.3).value;
+    return Eigen::Vector2d(levels[i] + s * (levels[i + 1] - levels[i]));
+  };
+  std::vector<Eigen::Vector2d> p(full.sampleCount());
+  for (int k = 0; k < full.sampleCount(); ++k) p[k] = stepped(full.sampleTime(k));
+  windowed.solve(p);  // the plan before the re-plan
+  for (size_t i = 11; i < levels.size(); ++i) {  // the levels after t = 5 s move (a re-plan's future)
+    const double x = u(rng);
+    levels[i] += Eigen::Vector2d(x, u(rng));
+  }
+  const int first = windowed.sampleAtOrBefore(5.0);
+  for (int k = first; k < full.sampleCount(); ++k) p[k] = stepped(full.sampleTime(k));
+  full.solve(p);
+  const double horizon = 32.0 / full.omega(), t_b = 5.0 + horizon + 1.0;
+  const int last = windowed.sampleAtOrBefore(t_b);
+  windowed.solveWindow(p, first, last);
+  EXPECT_EQ(windowed.lastSolved(), last);
+  double excursion = 0.0;
+  for (int k = first; k < full.sampleCount(); ++k) excursion = std::max(excursion, (p[k] - p[last]).norm());
+  const double bound = std::exp(-32.0) * excursion + 1e-15;
+  double worst = 0.0;
+  for (double t = 5.0; t <= windowed.sampleTime(last) - horizon; t += 0.0007) {
+    const SplinePoint2d a = full.evaluate(t), b = windowed.evaluate(t);
+    worst = std::max(worst, (a.position - b.position).norm());
+    EXPECT_LT((a.velocity - b.velocity).norm(), full.omega() * bound * 2) << t;
+  }
+  EXPECT_LT(worst, bound);
+  // Past the window: the held reference's solution, its ZMP that last sample.
+  auto cog = [&](double t) { return windowed.evaluate(t).position; };
+  for (double t = windowed.sampleTime(last) + 0.01; t < windowed.sampleTime(last) + 2.0; t += 0.1)
+    EXPECT_LT((zmpByFiniteDifferences(cog, t) - p[last]).norm(), kFdZmpTolerance) << t;
+  // Across the window's end, C¹ (C² by the cart-table: c̈ = ω²(c − p), c and p continuous).
+  const double tb = windowed.sampleTime(last);
+  // ±ε around it, the changes are the derivative's to first order (ε² c̈ ~ 1e-18 m, rounding
+  // of c ~ 1e-17 m).
+  const double eps = 1e-9;
+  const SplinePoint2d at = windowed.evaluate(tb);
+  EXPECT_LT((cog(tb + eps) - cog(tb - eps) - 2 * eps * at.velocity).norm(), 1e-15);
+  EXPECT_LT((windowed.evaluate(tb + eps).velocity - windowed.evaluate(tb - eps).velocity - 2 * eps * at.acceleration).norm(),
+            1e-13);
 }
 
 GaitParameters fastGait() {

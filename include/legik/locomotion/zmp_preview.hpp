@@ -12,6 +12,12 @@
 // The reference is given as samples p_k = p(t_0 + k h), k = 0..N, linear in between, constant before
 // the first and after the last; F and B are then computed exactly by one forward and one
 // backward recursion.
+//
+// A re-plan that changes the reference only from sample a on need not redo the whole walk:
+// F up to a is unchanged, and B(t) forgets the reference beyond t + H by e^{−ωH}. solveWindow
+// recomputes samples a..b only, holding the reference constant after b; at t ≤ t_b − H it
+// differs from the full solve by at most e^{−ωH} max|p − p_b| (tested), and later than t_b
+// it is the solution for that held reference.
 #pragma once
 
 #include "legik/config.hpp"
@@ -40,6 +46,15 @@ class ZmpPreview {
 
   // Recomputes c from the reference samples (size sampleCount()). Allocation-free, O(N).
   void solve(std::span<const Eigen::Vector2d> reference);
+  // Recomputes samples [first, last] from reference[first..last] (the others are not read),
+  // keeping F at `first` and holding the reference at its sample `last` from then on (the
+  // samples after it are no longer used). `first` is clamped to lastSolved(), `last` to
+  // [first, sampleCount() − 1]. Allocation-free, O(last − first).
+  void solveWindow(std::span<const Eigen::Vector2d> reference, int first, int last);
+  // The last sample the solution uses: sampleCount() − 1 after solve(), `last` after solveWindow.
+  int lastSolved() const { return last_; }
+  // The sample at or before t (clamped to [0, sampleCount() − 1]).
+  int sampleAtOrBefore(double t) const;
 
   // c, ċ, c̈ = ω² (c − p) at any t (the reference is constant outside the samples), exact for
   // the piecewise-linear reference: c is C² and its ZMP is that reference. Allocation-free.
@@ -49,6 +64,7 @@ class ZmpPreview {
 
  private:
   double omega_ = 0.0, start_ = 0.0, step_ = 0.0;
+  int last_ = -1;
   std::vector<Eigen::Vector2d> p_, f_, b_;  // reference, F and B at the samples
 };
 

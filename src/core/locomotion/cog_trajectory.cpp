@@ -30,6 +30,13 @@ namespace {
 // with a linear-interpolation error below (0.1/100)² / 8 · p̈ ≈ 1e-6 m for p̈ ≈ 10 m/s².
 constexpr double kZmpStep = 0.001;
 
+// A walking re-plan solves the cart-table COG up to kZmpHorizon/ω past the end of the phase it
+// starts (where the next re-plan takes over): the rest of the walk changes c there by at most
+// e^{−32} ≈ 1e-14 of the reference's excursion (ZmpPreview::solveWindow), and the re-plan
+// costs the same at the first cycle as at the hundredth (a whole-walk solve took 3.5 ms at
+// 100 cycles of 1.2 s, over a 500 Hz tick's 2 ms: bench/gait_bench.cpp).
+constexpr double kZmpHorizon = 32.0;
+
 // Quintic Hermite basis on s ∈ [0, 1]: value, d/ds, d²/ds² of the three functions h_i with
 // h_i^{(j)}(0) = δ_ij and every derivative up to the second zero at s = 1.
 struct Hermite {
@@ -105,10 +112,18 @@ double CogTrajectory::plan(int from_quarter, std::span<const FootPositions> feet
   for (const Eigen::Vector3d& f : feet_at_quarter[q_count]) centroid += 0.25 * f.head<2>();
   holds_[q_count + 1] = centroid;
   if (dynamic()) {
-    for (int k = 0; k < zmp_.sampleCount(); ++k) reference_[k] = staticPlan(zmp_.sampleTime(k)).position;
-    zmp_.solve(reference_);
-    const SplinePoint2d fresh = zmp_.evaluate(t_replan);
     const GaitPhase ph = schedule_.phaseAt(t_replan);
+    // Before the walk the whole plan (construction, tests, plots may query any time); walking,
+    // the samples from the re-plan's to a horizon past this phase (std::min: the final stand's
+    // end is +inf).
+    const int first = before_walk ? 0 : std::min(zmp_.sampleAtOrBefore(t_replan), zmp_.lastSolved());
+    const double until = std::min(ph.end, schedule_.endTime()) + kZmpHorizon / zmp_.omega();
+    const int last = before_walk ? zmp_.sampleCount() - 1 : zmp_.sampleAtOrBefore(until) + 1;
+    for (int k = first; k <= std::min(last, zmp_.sampleCount() - 1); ++k)
+      reference_[k] = staticPlan(zmp_.sampleTime(k)).position;
+    if (before_walk) zmp_.solve(reference_);
+    else zmp_.solveWindow(reference_, first, last);
+    const SplinePoint2d fresh = zmp_.evaluate(t_replan);
     correction_start_ = t_replan;
     // Over the phase that starts here; before the walk, over the lead-in.
     correction_duration_ = ph.kind == PhaseKind::Stand ? -start_time_ : ph.end - t_replan;

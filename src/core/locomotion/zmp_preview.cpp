@@ -32,17 +32,32 @@ ZmpPreview::ZmpPreview(double height, double start_time, double end_time, double
 }
 
 void ZmpPreview::solve(std::span<const Eigen::Vector2d> p) {
+  last_ = -1;  // nothing kept: F starts at the first sample
+  solveWindow(p, 0, sampleCount() - 1);
+}
+
+void ZmpPreview::solveWindow(std::span<const Eigen::Vector2d> p, int first, int last) {
   const int n = sampleCount();
-  std::copy(p.begin(), p.begin() + n, p_.begin());
+  if (n == 0) return;
+  // F at `first` comes from the samples before it, which must be this solution's own.
+  first = std::clamp(first, 0, std::max(last_, 0));
+  last = std::clamp(last, first, n - 1);
+  std::copy(p.begin() + first, p.begin() + last + 1, p_.begin() + first);
   const SpanWeights w = spanWeights(omega_ * step_);
-  f_[0] = p_[0];  // p constant before t = 0: F(0) = p_0
-  for (int k = 0; k + 1 < n; ++k) f_[k + 1] = w.decay * f_[k] + w.far * p_[k] + w.near * p_[k + 1];
-  b_[n - 1] = p_[n - 1];  // p constant after the last sample
-  for (int k = n - 2; k >= 0; --k) b_[k] = w.decay * b_[k + 1] + w.near * p_[k] + w.far * p_[k + 1];
+  if (first == 0) f_[0] = p_[0];  // p constant before t = 0: F(0) = p_0
+  for (int k = first; k < last; ++k) f_[k + 1] = w.decay * f_[k] + w.far * p_[k] + w.near * p_[k + 1];
+  b_[last] = p_[last];  // p held constant after the last sample used
+  for (int k = last - 1; k >= first; --k) b_[k] = w.decay * b_[k + 1] + w.near * p_[k] + w.far * p_[k + 1];
+  last_ = last;
+}
+
+int ZmpPreview::sampleAtOrBefore(double t) const {
+  if (!(t > start_)) return 0;
+  return std::min(static_cast<int>((t - start_) / step_), sampleCount() - 1);
 }
 
 Eigen::Vector2d ZmpPreview::reference(double t) const {
-  const int n = sampleCount();
+  const int n = last_ + 1;
   if (!(t > start_)) return p_[0];
   if (t >= sampleTime(n - 1)) return p_[n - 1];
   const int k = std::min(static_cast<int>((t - start_) / step_), n - 2);
@@ -51,7 +66,7 @@ Eigen::Vector2d ZmpPreview::reference(double t) const {
 }
 
 SplinePoint2d ZmpPreview::evaluate(double t) const {
-  const int n = sampleCount();
+  const int n = last_ + 1;  // the samples in use
   const double t_last = sampleTime(n - 1);
   Eigen::Vector2d f, b;
   const Eigen::Vector2d p = reference(t);
