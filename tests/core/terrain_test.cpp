@@ -3,8 +3,10 @@
 // clearance over a barrier, and the crawl planned on terrain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "legik/error.hpp"
 #include "legik/locomotion/cog_trajectory.hpp"
@@ -175,7 +177,7 @@ TEST(SwingClearance, AStepOverSwingClearsTheBarrierAtEverySample) {
                              {Eigen::Vector3d(0.29, 0.05, 0.06 + r), Eigen::Vector3d(0.37, 0.05, r)},
                              {Eigen::Vector3d(0.2, 0.05, r), Eigen::Vector3d(0.36, 0.05, r)}}) {
     const double apex = stepOverApex(map, a, b, o);
-    const SwingTrajectory swing = SwingTrajectory::stepOver(a, b, apex, 1.0, 0.75, o.rise);
+    const SwingTrajectory swing = SwingTrajectory::stepOver(a, b, apex, 1.0, 0.75, o.timing);
     // 2000 samples (10× the planner's), against the literal barrier: the lowest point of the
     // sphere above each ground point within r of its centre, the ground sampled every 0.5 mm.
     double worst = std::numeric_limits<double>::infinity();
@@ -211,6 +213,93 @@ TEST(SwingTrajectory, StepOverIsC2AndRestsAtBothEnds) {
     EXPECT_LT((p.velocity - v).norm(), 1e-6) << t;
     EXPECT_LT((p.acceleration - acc).norm(), 1e-4) << t;
   }
+}
+
+TEST(SwingTrajectory, StepOverFollowsItsTiming) {
+  // rise 0.5, lead 0.1: z at the apex exactly at mid-swing; xy still at the start until 10 %
+  // and already at the target from 90 %, half-way at 50 % (σ(½) = ½).
+  const Eigen::Vector3d a(0.0, 0.0, 0.01), b(0.1, 0.0, 0.04);
+  const SwingTrajectory s = SwingTrajectory::stepOver(a, b, 0.08, 0.0, 1.0, StepOverTiming{0.5, 0.1});
+  EXPECT_NEAR(s.evaluate(0.5).position.z(), 0.08, 1e-15);
+  EXPECT_NEAR(s.evaluate(0.5).position.x(), 0.05, 1e-15);
+  EXPECT_EQ(s.evaluate(0.1).position.x(), 0.0);
+  EXPECT_NEAR(s.evaluate(0.9).position.x(), 0.1, 1e-15);
+  // The rise is σ over [0, 0.5]: at s = 0.25, z = 0.01 + 0.07 σ(½).
+  EXPECT_NEAR(s.evaluate(0.25).position.z(), 0.01 + 0.07 * 0.5, 1e-15);
+}
+
+// The largest |second difference| of a step-over's z and xy over 20 000 steps of its swing: an
+// oracle of its peak accelerations that uses only its positions.
+std::pair<double, double> sampledPeakAccelerations(const SwingTrajectory& s) {
+  const int n = 20000;
+  const double h = s.duration() / n;
+  double vertical = 0.0, horizontal = 0.0;
+  for (int k = 1; k < n; ++k) {
+    const double t = s.startTime() + k * h;
+    const Eigen::Vector3d d2 = (s.evaluate(t + h).position - 2 * s.evaluate(t).position + s.evaluate(t - h).position) / (h * h);
+    vertical = std::max(vertical, std::abs(d2.z()));
+    horizontal = std::max(horizontal, d2.head<2>().norm());
+  }
+  return {vertical, horizontal};
+}
+
+TEST(SwingClearance, PeakAccelerationIsTheSampledOne) {
+  const Eigen::Vector3d a(0.18, 0.07, 0.0103), b(0.28, 0.05, 0.0403);
+  for (const StepOverTiming timing : {StepOverTiming{0.3, 0.15}, StepOverTiming{0.5, 0.1}, StepOverTiming{0.4, 0.25}}) {
+    const double T = 0.21, apex = 0.07;
+    const SwingTrajectory s = SwingTrajectory::stepOver(a, b, apex, 3.0, T, timing);
+    const auto [vertical, horizontal] = sampledPeakAccelerations(s);
+    // Errors in piece units (where σ'' peaks at 5.77): the samples miss the peak by
+    // ≤ ½ |σ''''| (Δu/2)² ≤ ½ · 360 · (1/12000)² ≈ 1.3e-6 (σ'''' = 720u − 360; Δu ≤ 1/6000, the
+    // shortest piece being 0.3 of the swing); the second difference adds (Δu)²/12 · 360 ≈ 8e-7;
+    // rounding adds ~4 ε |p| / h² ≈ 2e-6 m/s² of ~30 m/s². Together < 1e-6 of the peak; 1e-5.
+    EXPECT_NEAR(stepOverPeakAcceleration(a, b, apex, T, timing), std::max(vertical, horizontal),
+                1e-5 * std::max(vertical, horizontal))
+        << timing.rise << " " << timing.lead;
+  }
+}
+
+// A 3 cm step up at x = 0.2: the steps board's first riser.
+double stepHeight(double x) { return x >= 0.2 ? 0.03 : 0.0; }
+
+TEST(SwingClearance, AFastSwingOverAStepTakesTheLeastAccelerationTimingAndStillClears) {
+  const double r = 0.0103;
+  const HeightMap map = sampled(0.005, -0.1, 0.5, -0.2, 0.2, [](double x, double) { return stepHeight(x); });
+  SwingClearance o;
+  o.foot_radius = r;
+  const Eigen::Vector3d a(0.183, -0.074, r), b(0.278, -0.074, 0.03 + r);
+  // A slow swing keeps the default timing and its apex, bit for bit.
+  const StepOverPlan slow = planStepOver(map, a, b, 0.75, o);
+  EXPECT_EQ(slow.timing.rise, o.timing.rise);
+  EXPECT_EQ(slow.timing.lead, o.timing.lead);
+  EXPECT_EQ(slow.apex, stepOverApex(map, a, b, o));
+  EXPECT_LE(stepOverPeakAcceleration(a, b, slow.apex, 0.75, slow.timing), o.max_acceleration);
+  // A 1.2 s cycle's swing (0.21 s): the default timing asks beyond the limit; the plan is the
+  // least of the 25 timings (each with its own apex), counted here literally.
+  const double T = 0.21;
+  ASSERT_GT(stepOverPeakAcceleration(a, b, stepOverApex(map, a, b, o), T, o.timing), o.max_acceleration);
+  const StepOverPlan fast = planStepOver(map, a, b, T, o);
+  const double chosen = stepOverPeakAcceleration(a, b, fast.apex, T, fast.timing);
+  SwingClearance c = o;
+  for (double rise : {0.3, 0.35, 0.4, 0.45, 0.5}) {
+    for (double lead : {0.05, 0.1, 0.15, 0.2, 0.25}) {
+      c.timing = {rise, lead};
+      EXPECT_LE(chosen, stepOverPeakAcceleration(a, b, stepOverApex(map, a, b, c), T, c.timing) * (1 + 1e-12))
+          << rise << " " << lead;
+    }
+  }
+  EXPECT_LT(chosen, 0.5 * stepOverPeakAcceleration(a, b, stepOverApex(map, a, b, o), T, o.timing));
+  // And it still clears the literal step by the clearance at 2000 samples (the sphere's
+  // underside against the ground every 0.5 mm within r), away from the footholds.
+  const SwingTrajectory swing = SwingTrajectory::stepOver(a, b, fast.apex, 0.0, T, fast.timing);
+  double worst = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 2000; ++k) {
+    const Eigen::Vector3d p = swing.evaluate(T * k / 2000).position;
+    if ((p - a).head<2>().norm() < o.endpoint_radius || (p - b).head<2>().norm() < o.endpoint_radius) continue;
+    for (double dx = -r; dx <= r + 1e-12; dx += 0.0005)
+      worst = std::min(worst, p.z() - std::sqrt(std::max(0.0, r * r - dx * dx)) - stepHeight(p.x() + dx));
+  }
+  EXPECT_GE(worst, o.clearance);
 }
 
 FootPositions littleDogFeet(double z) {

@@ -130,8 +130,9 @@ class CrawlGait {
   void predictFrom(int from);
   // Terrain: moves nominal_ onto chosen footholds and plans the posture holds.
   void chooseFootholds(const FootPositions& feet);
-  // The step-over apexes of the swings of quarters [from, until) from feet_ (200 terrain samples
-  // each, so a re-plan redoes only the swings whose lift-off point it can change).
+  // The step-over apexes and timings of the swings of quarters [from, until) from feet_ (200
+  // terrain samples each, 26 × 200 for a swing too fast for the default timing, so a re-plan
+  // redoes only the swings whose lift-off point it can change).
   void planApexes(int from, int until);
   // A per-hold value (index n + 1 for the swing of quarter n, 0 before, Q + 1 after), held in
   // swings and moved by σ in shifts.
@@ -145,6 +146,7 @@ class CrawlGait {
   GaitTerrain terrain_;
   bool on_terrain_ = false;
   std::vector<double> apex_;            // apex_[n]: the step-over apex of the swing of quarter n
+  std::vector<StepOverTiming> timing_;  // timing_[n]: its rise and lead (planStepOver)
   std::vector<double> height_, pitch_;  // posture holds, Q + 2 each (zeros on flat ground)
   GaitDegradation degradation_;
   int last_phase_ = -1;

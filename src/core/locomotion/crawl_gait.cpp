@@ -39,12 +39,14 @@ double foreAftSlope(const FootPositions& feet) {
   return sxx > 1e-12 ? sxz / sxx : 0.0;
 }
 
-// The step-over's rise fraction: the terrain's, or 0.45 for a foot changing height by more
-// than 5 cm (the barrier, the mesa), so that it drops in 0.34 s rather than 0.23 s: measured on
-// the mesa with method 1, a 10.7 cm drop in 0.23 s unloaded the diagonal hind foot and the body
-// fell 4 cm onto it.
-double riseFraction(const GaitTerrain& terrain, const Eigen::Vector3d& start, const Eigen::Vector3d& target) {
-  return std::abs(target.z() - start.z()) > 0.05 ? std::max(terrain.swing.rise, 0.45) : terrain.swing.rise;
+// The step-over's default timing: the terrain's, or a rise of 0.45 for a foot changing height
+// by more than 5 cm (the barrier, the mesa), so that it drops in 0.34 s rather than 0.23 s:
+// measured on the mesa with method 1, a 10.7 cm drop in 0.23 s unloaded the diagonal hind foot
+// and the body fell 4 cm onto it. The horizontal motion starts halfway up either way.
+StepOverTiming defaultTiming(const GaitTerrain& terrain, const Eigen::Vector3d& start, const Eigen::Vector3d& target) {
+  const double rise =
+      std::abs(target.z() - start.z()) > 0.05 ? std::max(terrain.swing.timing.rise, 0.45) : terrain.swing.timing.rise;
+  return {rise, 0.5 * rise};
 }
 
 }  // namespace
@@ -69,6 +71,7 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet, co
       terrain_(terrain ? *terrain : GaitTerrain{}),
       on_terrain_(terrain != nullptr),
       apex_(schedule_.quarterCount(), 0.0),
+      timing_(schedule_.quarterCount()),
       height_(schedule_.quarterCount() + 2, 0.0),
       pitch_(schedule_.quarterCount() + 2, 0.0) {
   validateFeet(feet, "initial feet");
@@ -133,8 +136,10 @@ void CrawlGait::planApexes(int from, int until) {
   for (int n = std::max(from, 0); n < std::min(until, schedule_.quarterCount()); ++n) {
     const int leg = schedule_.swingLeg(n);
     SwingClearance swing = terrain_.swing;
-    swing.rise = riseFraction(terrain_, feet_[n][leg], feet_[n + 1][leg]);
-    apex_[n] = stepOverApex(terrain_.map, feet_[n][leg], feet_[n + 1][leg], swing);
+    swing.timing = defaultTiming(terrain_, feet_[n][leg], feet_[n + 1][leg]);
+    const StepOverPlan plan = planStepOver(terrain_.map, feet_[n][leg], feet_[n + 1][leg], schedule_.swingDuration(), swing);
+    apex_[n] = plan.apex;
+    timing_[n] = plan.timing;
   }
 }
 
@@ -215,8 +220,7 @@ SwingTrajectory CrawlGait::swing(int quarter) const {
   const int leg = schedule_.swingLeg(quarter);
   if (on_terrain_)
     return SwingTrajectory::stepOver(feet_[quarter][leg], feet_[quarter + 1][leg], apex_[quarter],
-                                     schedule_.liftOffTime(quarter), schedule_.swingDuration(),
-                                     riseFraction(terrain_, feet_[quarter][leg], feet_[quarter + 1][leg]));
+                                     schedule_.liftOffTime(quarter), schedule_.swingDuration(), timing_[quarter]);
   return SwingTrajectory(feet_[quarter][leg], feet_[quarter + 1][leg], schedule_.parameters().lift_height,
                          schedule_.liftOffTime(quarter), schedule_.swingDuration());
 }

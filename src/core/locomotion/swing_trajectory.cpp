@@ -11,9 +11,10 @@ ScalarProfile liftBump(double s) {
 }
 
 SwingTrajectory SwingTrajectory::stepOver(const Eigen::Vector3d& start, const Eigen::Vector3d& target, double apex,
-                                          double t0, double duration, double rise) {
+                                          double t0, double duration, const StepOverTiming& timing) {
   SwingTrajectory s(start, target, 0.0, t0, duration);
-  s.rise_ = rise;
+  s.rise_ = timing.rise;
+  s.lead_ = timing.lead;
   s.apex_ = apex;
   return s;
 }
@@ -21,12 +22,12 @@ SwingTrajectory SwingTrajectory::stepOver(const Eigen::Vector3d& start, const Ei
 SplinePoint3d SwingTrajectory::evaluate(double t) const {
   const double T = line_.duration();
   if (rise_ > 0.0) {
-    // Horizontal: σ over [rise/2, 1 − rise/2]; vertical: rise, hold, descend (each σ, at rest
+    // Horizontal: σ over [lead, 1 − lead]; vertical: rise, hold, descend (each σ, at rest
     // where they join, so the path is C²).
     const double s = (t - line_.startTime()) / T;
     const Eigen::Vector3d a = line_.start(), b = line_.end();
     SplinePoint3d p;
-    const double h0 = 0.5 * rise_, move = 1.0 - rise_;
+    const double h0 = lead_, move = 1.0 - 2.0 * lead_;
     const ScalarProfile m = minimumJerk((s - h0) / move);
     p.position.head<2>() = a.head<2>() + m.value * (b - a).head<2>();
     p.velocity.head<2>() = (m.first / (move * T)) * (b - a).head<2>();

@@ -1,6 +1,7 @@
 #include "legik/terrain/swing_clearance.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "legik/locomotion/quintic_spline.hpp"
 
@@ -16,7 +17,7 @@ double stepOverApex(const HeightMap& map, const Eigen::Vector3d& start, const Ei
   constexpr double kSafety = 0.001;  // m, on the radius and on the clearance (see the header)
   double apex = std::max(start.z(), target.z()) + o.min_lift;
   if (map.empty()) return apex;
-  const double h0 = 0.5 * o.rise, move = 1.0 - o.rise;
+  const double rise = o.timing.rise, h0 = o.timing.lead, move = 1.0 - 2.0 * o.timing.lead;
   for (int k = 1; k < kSamples; ++k) {
     const double s = static_cast<double>(k) / kSamples;
     const Eigen::Vector2d xy = start.head<2>() + minimumJerk((s - h0) / move).value * (target - start).head<2>();
@@ -25,12 +26,41 @@ double stepOverApex(const HeightMap& map, const Eigen::Vector3d& start, const Ei
     // z(s) = from + (apex − from) v(s), with v the rise (or, reversed, the descent) profile.
     const bool down = s > 0.5;
     const double from = down ? target.z() : start.z();
-    const double v = minimumJerk(down ? (1.0 - s) / o.rise : s / o.rise).value;
+    const double v = minimumJerk(down ? (1.0 - s) / rise : s / rise).value;
     const double needed = map.maxHeightWithin(xy, o.foot_radius + kSafety) + o.foot_radius + o.clearance + kSafety;
     if (needed <= from) continue;
     if (v > 1e-9) apex = std::max(apex, from + (needed - from) / v);
   }
   return apex;
+}
+
+double stepOverPeakAcceleration(const Eigen::Vector3d& start, const Eigen::Vector3d& target, double apex,
+                                double duration, const StepOverTiming& timing) {
+  const double peak = 10.0 / std::sqrt(3.0);  // max |σ''| of the minimum-jerk σ on [0, 1]
+  const double up = timing.rise * duration, across = (1.0 - 2.0 * timing.lead) * duration;
+  const double vertical = peak * std::max(apex - start.z(), apex - target.z()) / (up * up);
+  const double horizontal = peak * (target - start).head<2>().norm() / (across * across);
+  return std::max(vertical, horizontal);
+}
+
+StepOverPlan planStepOver(const HeightMap& map, const Eigen::Vector3d& start, const Eigen::Vector3d& target,
+                          double duration, const SwingClearance& options) {
+  StepOverPlan best{options.timing, stepOverApex(map, start, target, options)};
+  double least = stepOverPeakAcceleration(start, target, best.apex, duration, best.timing);
+  if (least <= options.max_acceleration) return best;
+  SwingClearance o = options;
+  for (int i = 0; i <= 4; ++i) {
+    for (int j = 1; j <= 5; ++j) {
+      o.timing = {0.3 + 0.05 * i, 0.05 * j};
+      const double apex = stepOverApex(map, start, target, o);
+      const double a = stepOverPeakAcceleration(start, target, apex, duration, o.timing);
+      if (a < least) {
+        least = a;
+        best = {o.timing, apex};
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace legik
