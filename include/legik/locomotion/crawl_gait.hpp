@@ -14,7 +14,8 @@
 // height; swings are step-overs whose apex clears the ground between footholds (stepOverApex);
 // and the body follows the ground: cogHeightOffset(t) raises the COG height by the planned
 // feet's mean height, basePitch(t) tilts the base to the planned feet's fore-aft slope, both
-// held in swings and moved by minimum-jerk splines in the shifts, like the COG.
+// held in swings and moved by minimum-jerk splines in the shifts, like the COG (a shift shorter
+// than 0.3 s: over 0.3 s, or a quarter-cycle if shorter, centred on the shift).
 //
 // Use from a controller (500 Hz):
 //   CrawlGait gait(params, measured_feet);            // plans the whole walk; allocates
@@ -135,7 +136,7 @@ class CrawlGait {
   // redoes only the swings whose lift-off point it can change).
   void planApexes(int from, int until);
   // A per-hold value (index n + 1 for the swing of quarter n, 0 before, Q + 1 after), held in
-  // swings and moved by σ in shifts.
+  // swings and moved by σ in shifts (or over min(quarter, 0.3 s) centred on a shorter shift).
   double posture(const std::vector<double>& holds, double t) const;
 
   GaitSchedule schedule_;

@@ -144,6 +144,23 @@ void CrawlGait::planApexes(int from, int until) {
 }
 
 double CrawlGait::posture(const std::vector<double>& holds, double t) const {
+  // The shortest time a posture change takes. A short shift would make a change violent: at
+  // 1.2 s cycles the shift is 0.09 s, and a 1.5 cm drop of the COG height by σ over it asks
+  // (10/√3) · 0.015 / 0.09² = 10.7 m/s², a free fall (measured: method 1 on the barrier, all
+  // three stance feet unloaded for 80 ms while the body dropped 6.6 cm). Over 0.3 s: 0.96 m/s².
+  constexpr double kMinPostureMove = 0.3;  // s
+  const double shift = schedule_.shiftDuration(), quarter = schedule_.quarterDuration();
+  const double move = std::max(shift, std::min(quarter, kMinPostureMove));
+  if (move > shift && !std::isnan(t)) {
+    // Centred on the shift of quarter k (k = Q: the final shift), at most a quarter long, so
+    // the moves never overlap; before the first and after the last, the ends' holds.
+    const int q_count = schedule_.quarterCount();
+    const int k = std::clamp(static_cast<int>(std::floor((t - 0.5 * shift) / quarter + 0.5)), 0, q_count);
+    const double s = (t - (schedule_.shiftStart(k) + 0.5 * shift)) / move + 0.5;
+    if (s <= 0.0) return holds[k];
+    if (s >= 1.0) return holds[k + 1];
+    return holds[k] + minimumJerk(s).value * (holds[k + 1] - holds[k]);
+  }
   const GaitPhase ph = schedule_.phaseAt(t);
   switch (ph.kind) {
     case PhaseKind::Stand:
