@@ -348,5 +348,39 @@ TEST(CrawlGaitOnTerrain, FootholdsOnTheBarrierBoardAreFlatKeepTheMarginAndTheBod
   EXPECT_GT(highest, 0.015 - 1e-9);
 }
 
+TEST(CrawlGaitOnTerrain, PostureChangesTakeAtLeastThreeTenthsOfASecondCentredOnAShortShift) {
+  // 1.6 s cycles: quarter 0.4 s, shift 0.2 s (the static plan's half), so each change takes
+  // 0.3 s centred on its shift, and between the changes the posture holds for 0.1 s.
+  GaitParameters p;
+  p.period = 1.6;
+  p.cycles = 4;
+  GaitTerrain t;
+  t.map = makeBoard("steps").map;
+  t.swing.foot_radius = 0.0103;
+  const CrawlGait gait(p, littleDogFeet(0.0103), Eigen::Vector2d::Zero(), t);
+  const GaitSchedule& s = gait.schedule();
+  const double move = 0.3;
+  const auto sigma = [](double u) { return u * u * u * (10 - 15 * u + 6 * u * u); };  // minimum jerk
+  double largest_change = 0.0;
+  for (int k = 0; k <= s.quarterCount(); ++k) {
+    const double centre = s.shiftStart(k) + 0.5 * s.shiftDuration();
+    const double before = gait.cogHeightOffset(centre - 0.5 * move), after = gait.cogHeightOffset(centre + 0.5 * move);
+    const double pitch_before = gait.basePitch(centre - 0.5 * move), pitch_after = gait.basePitch(centre + 0.5 * move);
+    largest_change = std::max(largest_change, std::abs(after - before));
+    for (double u = 0.05; u < 1.0; u += 0.1) {
+      const double time = centre + (u - 0.5) * move;
+      EXPECT_NEAR(gait.cogHeightOffset(time), before + sigma(u) * (after - before), 1e-12) << k << " " << u;
+      EXPECT_NEAR(gait.basePitch(time), pitch_before + sigma(u) * (pitch_after - pitch_before), 1e-12) << k << " " << u;
+    }
+    // Held from the end of this change to the start of the next (`after` itself is sampled at
+    // the change's end, where σ's argument is 1 up to rounding: 1e-12 allows for that).
+    for (double time = centre + 0.5 * move; time < centre + s.quarterDuration() - 0.5 * move; time += 0.01) {
+      EXPECT_NEAR(gait.cogHeightOffset(time), after, 1e-12) << time;
+      EXPECT_NEAR(gait.basePitch(time), pitch_after, 1e-12) << time;
+    }
+  }
+  EXPECT_GT(largest_change, 0.005);  // the steps move the body: the test saw changes
+}
+
 }  // namespace
 }  // namespace legik
