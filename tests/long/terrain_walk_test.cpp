@@ -17,6 +17,10 @@ struct BoardWalk {
   const char* board;
   BalanceMethod method;
   double map_error;
+  unsigned seed = 2;
+  // 0: the robot's pace (6 s × 0.08 m, the static COG plan); else the fast crawl's settings, as
+  // the CLI gives them below 4 s: the dynamic COG plan, its 0.7 swing and the servo feed-forward.
+  double period = 0.0, stride = 0.0;
 };
 
 class TerrainWalk : public ::testing::TestWithParam<BoardWalk> {};
@@ -24,9 +28,16 @@ class TerrainWalk : public ::testing::TestWithParam<BoardWalk> {};
 TEST_P(TerrainWalk, CrossesTheBoardWithoutFalling) {
   const BoardWalk& w = GetParam();
   const RobotDescription robot = RobotDescription::load(kLittleDog);
-  const Board board = makeBoard(w.board, 2);
+  const Board board = makeBoard(w.board, w.seed);
   WalkSettings settings = WalkSettings::forRobot(robot);
   settings.controller.method = w.method;
+  if (w.period > 0.0) {
+    settings.gait.period = w.period;
+    settings.gait.stride = w.stride;
+    settings.cog_plan = CogPlan::Zmp;
+    settings.servo_feedforward = ServoFeedforward::Dynamics;
+    settings.gait.swing_fraction = defaultSwingFraction(true);
+  }
   settings.terrain = std::make_shared<const HeightMap>(board.map);
   settings.map_error = w.map_error;
   settings.gait.cycles = static_cast<int>(std::ceil(board.length / settings.gait.stride - 1e-9));
@@ -47,6 +58,17 @@ INSTANTIATE_TEST_SUITE_P(Boards, TerrainWalk,
                          [](const auto& info) {
                            return std::string(info.param.board) + "_" + toString(info.param.method) +
                                   (info.param.map_error > 0 ? "_map_error" : "");
+                         });
+
+// Issue 10's target 4 (≥ 7.2 cm/s), where it is met: 1.2 s × 0.09 m (7.5 cm/s), rocks seed 1.
+// (Method 3 crosses the rocks too, but its real foot grazes a rock by 0.5 mm mid-swing: it would
+// fail the clearance above, which stays.)
+INSTANTIATE_TEST_SUITE_P(Fast, TerrainWalk,
+                         ::testing::Values(BoardWalk{"steps", BalanceMethod::Method1, 0.0, 1, 1.2, 0.09},
+                                           BoardWalk{"rocks", BalanceMethod::Method1, 0.0, 1, 1.2, 0.09},
+                                           BoardWalk{"gap", BalanceMethod::Method3, 0.0, 1, 1.2, 0.09}),
+                         [](const auto& info) {
+                           return std::string(info.param.board) + "_" + toString(info.param.method) + "_1_2s_9cm";
                          });
 
 }  // namespace
