@@ -39,12 +39,14 @@ double foreAftSlope(const FootPositions& feet) {
   return sxx > 1e-12 ? sxz / sxx : 0.0;
 }
 
-// The step-over's rise fraction: the terrain's, or 0.45 for a foot changing height by more
-// than 5 cm (the barrier, the mesa), so that it drops in 0.34 s rather than 0.23 s: measured on
-// the mesa with method 1, a 10.7 cm drop in 0.23 s unloaded the diagonal hind foot and the body
-// fell 4 cm onto it.
-double riseFraction(const GaitTerrain& terrain, const Eigen::Vector3d& start, const Eigen::Vector3d& target) {
-  return std::abs(target.z() - start.z()) > 0.05 ? std::max(terrain.swing.rise, 0.45) : terrain.swing.rise;
+// The step-over's default timing: the terrain's, or a rise of 0.45 for a foot changing height
+// by more than 5 cm (the barrier, the mesa), so that it drops in 0.34 s rather than 0.23 s:
+// measured on the mesa with method 1, a 10.7 cm drop in 0.23 s unloaded the diagonal hind foot
+// and the body fell 4 cm onto it. The horizontal motion starts halfway up either way.
+StepOverTiming defaultTiming(const GaitTerrain& terrain, const Eigen::Vector3d& start, const Eigen::Vector3d& target) {
+  const double rise =
+      std::abs(target.z() - start.z()) > 0.05 ? std::max(terrain.swing.timing.rise, 0.45) : terrain.swing.timing.rise;
+  return {rise, 0.5 * rise};
 }
 
 }  // namespace
@@ -69,6 +71,7 @@ CrawlGait::CrawlGait(const GaitParameters& params, const FootPositions& feet, co
       terrain_(terrain ? *terrain : GaitTerrain{}),
       on_terrain_(terrain != nullptr),
       apex_(schedule_.quarterCount(), 0.0),
+      timing_(schedule_.quarterCount()),
       height_(schedule_.quarterCount() + 2, 0.0),
       pitch_(schedule_.quarterCount() + 2, 0.0) {
   validateFeet(feet, "initial feet");
@@ -133,12 +136,31 @@ void CrawlGait::planApexes(int from, int until) {
   for (int n = std::max(from, 0); n < std::min(until, schedule_.quarterCount()); ++n) {
     const int leg = schedule_.swingLeg(n);
     SwingClearance swing = terrain_.swing;
-    swing.rise = riseFraction(terrain_, feet_[n][leg], feet_[n + 1][leg]);
-    apex_[n] = stepOverApex(terrain_.map, feet_[n][leg], feet_[n + 1][leg], swing);
+    swing.timing = defaultTiming(terrain_, feet_[n][leg], feet_[n + 1][leg]);
+    const StepOverPlan plan = planStepOver(terrain_.map, feet_[n][leg], feet_[n + 1][leg], schedule_.swingDuration(), swing);
+    apex_[n] = plan.apex;
+    timing_[n] = plan.timing;
   }
 }
 
 double CrawlGait::posture(const std::vector<double>& holds, double t) const {
+  // The shortest time a posture change takes. A short shift would make a change violent: at
+  // 1.2 s cycles the shift is 0.09 s, and a 1.5 cm drop of the COG height by σ over it asks
+  // (10/√3) · 0.015 / 0.09² = 10.7 m/s², a free fall (measured: method 1 on the barrier, all
+  // three stance feet unloaded for 80 ms while the body dropped 6.6 cm). Over 0.3 s: 0.96 m/s².
+  constexpr double kMinPostureMove = 0.3;  // s
+  const double shift = schedule_.shiftDuration(), quarter = schedule_.quarterDuration();
+  const double move = std::max(shift, std::min(quarter, kMinPostureMove));
+  if (move > shift && !std::isnan(t)) {
+    // Centred on the shift of quarter k (k = Q: the final shift), at most a quarter long, so
+    // the moves never overlap; before the first and after the last, the ends' holds.
+    const int q_count = schedule_.quarterCount();
+    const int k = std::clamp(static_cast<int>(std::floor((t - 0.5 * shift) / quarter + 0.5)), 0, q_count);
+    const double s = (t - (schedule_.shiftStart(k) + 0.5 * shift)) / move + 0.5;
+    if (s <= 0.0) return holds[k];
+    if (s >= 1.0) return holds[k + 1];
+    return holds[k] + minimumJerk(s).value * (holds[k + 1] - holds[k]);
+  }
   const GaitPhase ph = schedule_.phaseAt(t);
   switch (ph.kind) {
     case PhaseKind::Stand:
@@ -215,8 +237,7 @@ SwingTrajectory CrawlGait::swing(int quarter) const {
   const int leg = schedule_.swingLeg(quarter);
   if (on_terrain_)
     return SwingTrajectory::stepOver(feet_[quarter][leg], feet_[quarter + 1][leg], apex_[quarter],
-                                     schedule_.liftOffTime(quarter), schedule_.swingDuration(),
-                                     riseFraction(terrain_, feet_[quarter][leg], feet_[quarter + 1][leg]));
+                                     schedule_.liftOffTime(quarter), schedule_.swingDuration(), timing_[quarter]);
   return SwingTrajectory(feet_[quarter][leg], feet_[quarter + 1][leg], schedule_.parameters().lift_height,
                          schedule_.liftOffTime(quarter), schedule_.swingDuration());
 }
