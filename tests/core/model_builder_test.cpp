@@ -203,13 +203,16 @@ TEST(ModelBuilder, AcceptsTheBoundsThemselvesWithFiniteKinematics) {
   // links lie on the x axis at 0, 1, ..., 49 km, so the COG is their literal average, 24.5 km.
   ModelBuilder b("largest");
   const int links = 50;
+  // Names appended, not "l" + std::to_string(i): GCC 12 warns (-Wrestrict, a false positive in
+  // its inlined std::string operator+) on the latter here.
+  auto name = [](char prefix, int i) { return std::string(1, prefix).append(std::to_string(i)); };
   for (int i = 0; i < links; ++i) {
-    LinkSpec l = link("l" + std::to_string(i), 2e4);
+    LinkSpec l = link(name('l', i), 2e4);
     l.inertia = Eigen::Vector3d(0.5, 0.7, 1.0).asDiagonal() * 2e4 * 1e6;  // ≤ m · (1 km)², triangle-valid
     b.addLink(l);
   }
   for (int i = 0; i + 1 < links; ++i) {
-    JointSpec j = joint("j" + std::to_string(i), "l" + std::to_string(i), "l" + std::to_string(i + 1));
+    JointSpec j = joint(name('j', i), name('l', i), name('l', i + 1));
     j.origin_translation = Eigen::Vector3d(1e3, 0, 0);
     j.lower_limit = -1e3;
     j.upper_limit = 1e3;
