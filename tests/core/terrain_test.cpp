@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "legik/error.hpp"
 #include "legik/locomotion/cog_trajectory.hpp"
@@ -257,6 +258,50 @@ TEST(CrawlGaitOnTerrain, FootholdsOnTheBarrierBoardAreFlatKeepTheMarginAndTheBod
   double highest = 0.0;
   for (double time = 0.0; time < gait.schedule().endTime(); time += 0.05) highest = std::max(highest, gait.cogHeightOffset(time));
   EXPECT_GT(highest, 0.015 - 1e-9);
+}
+
+// The step-down footholds and pitch (crawl_gait.cpp, kFrontStepDownReach and the two after it),
+// each against the chooser run literally on the rule's own aim and options, on the mesa.
+TEST(CrawlGaitOnTerrain, OnAStepDownFrontFeetReachFurtherHindFeetLandNearerTheRiserAndTheNoseDips) {
+  GaitParameters p;
+  p.cycles = 10;
+  GaitTerrain t;
+  t.map = makeBoard("mesa").map;  // 10.7 cm high from x = 0.25 to 0.55 m
+  t.swing.foot_radius = 0.0103;
+  // LittleDog's standing feet (its walk's first footholds): the hind feet's nominal footholds
+  // fall 2.3 cm past the mesa's edge, where the default wall radius (3.5 cm) would refuse them.
+  const FootPositions start = {Eigen::Vector3d(0.0666, 0.074, 0.0103), Eigen::Vector3d(0.0666, -0.074, 0.0103),
+                               Eigen::Vector3d(-0.0666, 0.074, 0.0103), Eigen::Vector3d(-0.0666, -0.074, 0.0103)};
+  const CrawlGait gait(p, start, Eigen::Vector2d::Zero(), t);
+  int front_drops = 0, hind_drops = 0;
+  for (int n = 0; n < gait.schedule().quarterCount(); ++n) {
+    const int leg = gait.schedule().swingLeg(n);
+    const Eigen::Vector3d from = n >= 4 ? gait.nominalTarget(n - 4) : start[leg];
+    const Eigen::Vector3d to = gait.nominalTarget(n);
+    if (from.z() - to.z() <= 0.05) continue;
+    const Eigen::Vector2d ideal = start[leg].head<2>() + Eigen::Vector2d((n / 4 + 1) * p.stride, 0.0);
+    const double mid_swing = gait.schedule().liftOffTime(n) + 0.5 * gait.schedule().swingDuration();
+    if (start[leg].x() > 0.0) {  // front: aims 4 cm ahead of its nominal foothold
+      ++front_drops;
+      const std::optional<Eigen::Vector3d> literal = chooseFoothold(t.map, ideal + Eigen::Vector2d(0.04, 0.0), t.footholds);
+      ASSERT_TRUE(literal.has_value()) << n;
+      EXPECT_LT((to.head<2>() - literal->head<2>()).norm(), 1e-12) << n;
+      EXPECT_GT(to.x(), ideal.x() + 0.04 - 1e-9) << n;  // flat low ground there: the aim itself
+      EXPECT_GE(gait.basePitch(mid_swing), 0.25 - 1e-12) << n;  // beyond the 0.15 rad terrain clamp
+    } else {  // hind: 2 cm from the riser's foot suffice, not FootholdOptions' 3.5 cm
+      ++hind_drops;
+      FootholdOptions near_wall = t.footholds;
+      near_wall.wall_radius = 0.02;
+      const std::optional<Eigen::Vector3d> literal = chooseFoothold(t.map, ideal, near_wall);
+      ASSERT_TRUE(literal.has_value()) << n;
+      EXPECT_LT((to.head<2>() - literal->head<2>()).norm(), 1e-12) << n;
+      EXPECT_GE(to.x() - 0.55, 0.02 - 1e-9) << n;
+      EXPECT_LT(to.x() - 0.55, t.footholds.wall_radius) << n;  // nearer its hip than the default allowed
+      EXPECT_LE(std::abs(gait.basePitch(mid_swing)), t.max_pitch + 1e-12) << n;  // the front rule only
+    }
+  }
+  EXPECT_EQ(front_drops, 2);
+  EXPECT_EQ(hind_drops, 2);
 }
 
 }  // namespace

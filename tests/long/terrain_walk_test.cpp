@@ -43,7 +43,9 @@ TEST_P(TerrainWalk, CrossesTheBoardWithoutFalling) {
 INSTANTIATE_TEST_SUITE_P(Boards, TerrainWalk,
                          ::testing::Values(BoardWalk{"barrier", BalanceMethod::Method1, 0.0},
                                            BoardWalk{"barrier", BalanceMethod::Method3, 0.0},
-                                           BoardWalk{"rocks", BalanceMethod::Method3, 0.01}),
+                                           BoardWalk{"rocks", BalanceMethod::Method3, 0.01},
+                                           // the 10.7 cm platform, up and down (issue 10, target 2)
+                                           BoardWalk{"mesa", BalanceMethod::Method1, 0.0}),
                          [](const auto& info) {
                            return std::string(info.param.board) + "_" + toString(info.param.method) +
                                   (info.param.map_error > 0 ? "_map_error" : "");

@@ -18,6 +18,9 @@ Eigen::Vector2d centroidXy(const FootPositions& feet) {
   return c;
 }
 
+// Whether `leg` is a front leg: its foot ahead of the feet's centroid (x, the walking direction).
+bool isFrontLeg(const FootPositions& feet, int leg) { return feet[leg].x() > centroidXy(feet).x(); }
+
 double meanHeight(const FootPositions& feet) {
   double z = 0.0;
   for (const Eigen::Vector3d& f : feet) z += 0.25 * f.z();
@@ -46,6 +49,30 @@ double foreAftSlope(const FootPositions& feet) {
 double riseFraction(const GaitTerrain& terrain, const Eigen::Vector3d& start, const Eigen::Vector3d& target) {
   return std::abs(target.z() - start.z()) > 0.05 ? std::max(terrain.swing.rise, 0.45) : terrain.swing.rise;
 }
+
+// A step down: a foot whose target is lower than its lift-off point by more than this (the
+// mesa's 10.7 cm, the barrier's 6 cm; not the 3 cm steps, the slope or the rocks).
+constexpr double kStepDown = 0.05;
+
+// On a step down the legs' reach decides, not the ground (measured on the mesa, method 1, whose
+// swing task outranks the COG: an unreachable target pulls the body down onto the other legs).
+// A hind foot stepping down lands about 0.1 m ahead of its hip (the COG holds over the front feet
+// and the other hind foot, which still stands on the high side, its hip ≥ ~5 cm above that foot
+// for its knee's torque), so its hip cannot also be low enough for the lower foothold: with the
+// foothold 3.8 cm past the mesa's edge the leg was stretched to 0.172 m (its reach 0.177 m), the
+// body sank 4.7 cm and the standing hind knee saturated, and method 1 fell at 45.9 s. Two
+// footholds move that landing back under the hip:
+//  - a front foot stepping down aims kFrontStepDownReach further ahead (front legs reach forward),
+//    so the triangles of the next swings, and the COG holds in them, lie further ahead;
+//  - a hind foot stepping down may land kHindStepDownWallRadius from a wall's foot instead of
+//    FootholdOptions::wall_radius: the foot sphere (1.03 cm) still clears the riser by 1 cm on its
+//    vertical descent, and the landing moves 1.5 cm nearer its hip.
+// Then the base pitches at least kFrontStepDownPitch nose down while a front foot steps down:
+// the front hip, lowered by 0.101 m · sin(pitch), reaches a target now further ahead (at the
+// 0.15 rad terrain clamp the front leg was stretched to 0.171 m and the walk fell at 39.6 s).
+constexpr double kFrontStepDownReach = 0.04;       // m
+constexpr double kHindStepDownWallRadius = 0.02;   // m
+constexpr double kFrontStepDownPitch = 0.25;       // rad, nose down (a positive rotation about +y)
 
 }  // namespace
 
@@ -109,7 +136,16 @@ void CrawlGait::chooseFootholds(const FootPositions& feet) {
       f[leg] = c;
       return inradius(supportTriangle(f, schedule_.swingLeg(n + 1))) >= p.stability_margin;
     };
-    const std::optional<Eigen::Vector3d> chosen = chooseFoothold(map, ideal, terrain_.footholds, keepsMargin);
+    // A step down (judged at the nominal foothold): see kFrontStepDownReach.
+    FootholdOptions options = terrain_.footholds;
+    Eigen::Vector2d aim = ideal;
+    if (nominal_[n][leg].z() - (map.height(ideal) + above) > kStepDown) {
+      if (isFrontLeg(feet, leg))
+        aim.x() += kFrontStepDownReach;
+      else
+        options.wall_radius = std::min(options.wall_radius, kHindStepDownWallRadius);
+    }
+    const std::optional<Eigen::Vector3d> chosen = chooseFoothold(map, aim, options, keepsMargin);
     if (!chosen) {
       std::ostringstream os;
       os << "terrain: no flat foothold that keeps the COG margin within (" << terrain_.footholds.search_forward << ", "
@@ -126,6 +162,10 @@ void CrawlGait::chooseFootholds(const FootPositions& feet) {
     height_[k] = meanHeight(f) - z0;
     // Nose up (a negative rotation about +y) as the feet climb ahead.
     pitch_[k] = std::clamp(-std::atan(foreAftSlope(f)) + std::atan(slope0), -terrain_.max_pitch, terrain_.max_pitch);
+    if (k > q_count) continue;
+    const int leg = schedule_.swingLeg(k - 1);
+    if (isFrontLeg(feet, leg) && nominal_[k - 1][leg].z() - f[leg].z() > kStepDown)
+      pitch_[k] = std::max(pitch_[k], kFrontStepDownPitch);
   }
 }
 
