@@ -54,7 +54,9 @@ struct GaitTerrain {
   HeightMap map;
   FootholdOptions footholds;
   SwingClearance swing;
-  double max_pitch = 0.15;  // rad, the base pitch the gait may ask for (|·|)
+  // rad, the base pitch the gait may ask for (|·|); a front foot stepping down asks for 0.25 nose
+  // down, to reach (crawl_gait.cpp, kFrontStepDownPitch)
+  double max_pitch = 0.15;
 };
 
 class CrawlGait {
