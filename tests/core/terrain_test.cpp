@@ -278,7 +278,7 @@ TEST(CrawlGaitOnTerrain, OnAStepDownFrontFeetReachFurtherHindFeetLandNearerTheRi
     const int leg = gait.schedule().swingLeg(n);
     const Eigen::Vector3d from = n >= 4 ? gait.nominalTarget(n - 4) : start[leg];
     const Eigen::Vector3d to = gait.nominalTarget(n);
-    if (from.z() - to.z() <= 0.05) continue;
+    if (from.z() - to.z() <= 0.08) continue;  // kStepDown
     const Eigen::Vector2d ideal = start[leg].head<2>() + Eigen::Vector2d((n / 4 + 1) * p.stride, 0.0);
     const double mid_swing = gait.schedule().liftOffTime(n) + 0.5 * gait.schedule().swingDuration();
     if (start[leg].x() > 0.0) {  // front: aims 4 cm ahead of its nominal foothold

@@ -51,8 +51,9 @@ double riseFraction(const GaitTerrain& terrain, const Eigen::Vector3d& start, co
 }
 
 // A step down: a foot whose target is lower than its lift-off point by more than this (the
-// mesa's 10.7 cm, the barrier's 6 cm; not the 3 cm steps, the slope or the rocks).
-constexpr double kStepDown = 0.05;
+// mesa's 10.7 cm, not the barrier's 6 cm, which the legs reach without the rules below: applied
+// there they made torque mode fall on the barrier at 6 s with method 3, 72 % of the way).
+constexpr double kStepDown = 0.08;
 
 // On a step down the legs' reach decides, not the ground (measured on the mesa, method 1, whose
 // swing task outranks the COG: an unreachable target pulls the body down onto the other legs).
