@@ -173,6 +173,12 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     torque.torque_limits = robot_.torqueLimits(model_);
     torque_controller_ = std::make_unique<QuadrupedTorqueController>(model_, feet_, torque);
     controller_ = &torque_controller_->tasks();
+    // The barrier needs every leg's knee (a description may name none); the branch to keep is
+    // the stance posture's.
+    if (settings_.torque_knee_guard.margin > 0 && std::all_of(knees_.begin(), knees_.end(), [](int k) { return k >= 0; }))
+      knee_guard_ = std::make_unique<KneeSingularityGuard>(model_, std::vector<int>(knees_.begin(), knees_.end()),
+                                                           std::vector<int>(feet_.begin(), feet_.end()),
+                                                           robot_.stanceJoints(model_), settings_.torque_knee_guard);
   }
   requireSwingWithinReach(robot_, model_, settings_.gait);  // the CLI checks the same, earlier
   substeps_ = static_cast<int>(std::lround(1.0 / (settings_.control_rate * settings_.physics_dt)));
@@ -225,6 +231,9 @@ void WalkSimulation::driveTorques(const ContactTorques& solution, WalkSample& sa
   // τ from the inverse dynamics, plus a damping of the joints' deviation from the velocity the
   // previous solve planned for now (q̇ + a dt then): it acts only on what the model missed.
   torque_ = solution.tau;
+  // The knees' barrier (KneeSingularityGuard): inside its margin from the straight leg a knee
+  // is pushed back to its branch; elsewhere nothing is added.
+  if (knee_guard_) knee_guard_->addTorques(q_.joints, v_.head(n), torque_);
   if (ticks_since_torque_start_++ > 0) torque_ += settings_.torque_joint_damping * (qdot_desired_ - v_.head(n));
   qdot_desired_ = v_.head(n) + dt * torque_controller_->acceleration().head(n);
   send(&sample);

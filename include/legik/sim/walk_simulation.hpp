@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "legik/control/knee_singularity_guard.hpp"
 #include "legik/locomotion/crawl_gait.hpp"
 #include "legik/locomotion/quadruped_controller.hpp"
 #include "legik/locomotion/quadruped_torque_controller.hpp"
@@ -66,6 +67,9 @@ struct WalkSettings {
   // touch-down and out over as many before its lift-off (at most a third of the shift phase),
   // by the weighted contact-force distribution; 0: the minimum-norm torques, no ramp.
   double torque_load_ramp = 0.1;
+  // Torque mode: the knees' barrier away from the straight leg (KneeSingularityGuard; margin 0
+  // turns it off). Without it the stretched hind legs flip onto their joint limits.
+  KneeGuardSettings torque_knee_guard;
   GaitParameters gait;             // from the description's defaults unless changed
   // Zmp with gait.zmp_height = 0: z_c is the COG's height above the feet after settling.
   CogPlan cog_plan = CogPlan::Static;
@@ -143,6 +147,7 @@ class WalkSimulation {
   std::unique_ptr<MujocoRobot> mujoco_;
   std::unique_ptr<QuadrupedController> velocity_controller_;       // servo mode
   std::unique_ptr<QuadrupedTorqueController> torque_controller_;  // torque mode
+  std::unique_ptr<KneeSingularityGuard> knee_guard_;               // torque mode, legs with knees
   QuadrupedController* controller_ = nullptr;  // the tasks of either: kinematics, feet, COG
   std::unique_ptr<CrawlGait> gait_;
   Configuration q_;
