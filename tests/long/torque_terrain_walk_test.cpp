@@ -1,0 +1,47 @@
+// Torque mode over the terrain boards (issue 10's targets in the other control mode): no fall
+// and at least 90 % of the board's length, per method family. Before the knees' barrier
+// (KneeSingularityGuard) method 1 fell on the slope at 17.4 s (28 % of it) and on the mesa at
+// 20.2 s, its stretched hind knees flipped onto their joint limits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "legik/sim/walk_simulation.hpp"
+#include "legik/terrain/boards.hpp"
+
+namespace legik::sim {
+namespace {
+
+const std::string kLittleDog = std::string(LEGIK_SOURCE_DIR) + "/robots/littledog/littledog.robot.json";
+
+struct TorqueBoardWalk {
+  const char* board;
+  BalanceMethod method;
+};
+
+class TorqueTerrainWalk : public ::testing::TestWithParam<TorqueBoardWalk> {};
+
+TEST_P(TorqueTerrainWalk, CrossesTheBoardWithoutFalling) {
+  const TorqueBoardWalk& w = GetParam();
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  const Board board = makeBoard(w.board, 1);
+  WalkSettings settings = WalkSettings::forRobot(robot);
+  settings.controller.method = w.method;
+  settings.control = ControlMode::Torque;
+  settings.terrain = std::make_shared<const HeightMap>(board.map);
+  settings.gait.cycles = static_cast<int>(std::ceil(board.length / settings.gait.stride - 1e-9));
+  WalkSimulation sim(robot, settings);
+  const WalkMetrics m = sim.run();
+  EXPECT_FALSE(m.fell) << m.end;
+  EXPECT_GE(m.distance, 0.9 * board.length);
+}
+
+INSTANTIATE_TEST_SUITE_P(Boards, TorqueTerrainWalk,
+                         ::testing::Values(TorqueBoardWalk{"slope", BalanceMethod::Method1},
+                                           TorqueBoardWalk{"mesa", BalanceMethod::Method1},
+                                           TorqueBoardWalk{"steps", BalanceMethod::Method3}),
+                         [](const auto& info) { return std::string(info.param.board) + "_" + toString(info.param.method); });
+
+}  // namespace
+}  // namespace legik::sim
