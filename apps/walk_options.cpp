@@ -27,7 +27,7 @@ void addWalkOptions(CLI::App& cmd, WalkOptions& o, bool with_controller) {
   cmd.add_option("--load-ramp", o.load_ramp,
                  "Torque mode: seconds over which a foot's load is ramped in after touch-down and out before lift-off (0: minimum-norm torques)");
   cmd.add_option("--knee-guard", o.knee_guard,
-                 "Torque mode: margin [rad] from the straight knee inside which a barrier keeps each knee on its branch (0: off; default 0.3)");
+                 "Torque mode: margin [rad] from the straight knee inside which a barrier keeps each knee on its branch (0: off; default 0.2)");
   cmd.add_option("--joint-damping", o.joint_damping,
                  "Torque mode: joint damping around the planned velocity [N m s/rad] (default: the walk's)");
   cmd.add_option("--lambda", o.lambda, "Damping λ of methods 2 and 3")->capture_default_str();

@@ -33,14 +33,16 @@
 namespace legik {
 
 struct KneeGuardSettings {
-  // Margin m [rad] from the straight angle in which the barrier acts (0 = off). 0.3 rad: on
+  // Margin m [rad] from the straight angle in which the barrier acts (0 = off). 0.2 rad: on
   // LittleDog the servo mode's knees stay ≥ 0.32 rad from straight (measured, method 1 on the
   // flat and slope boards: 0.59 − 0.263 at the first hind step, the most stretched), so the
-  // barrier leaves the postures servo mode walks with alone and acts on the over-stretch.
-  double margin = 0.3;
-  // k [N·m/rad]: 3 gives 0.45 N·m halfway in and 0.9 N·m at the straight angle, within
-  // LittleDog's 1 N·m knee limit and above the 0.1–0.5 N·m (medians) its stance knees carry in
-  // torque mode, so the barrier wins over the height task that stretches the leg.
+  // barrier leaves the postures servo mode walks with alone and acts on the over-stretch. Not
+  // 0.3: it also stops every flip on the terrain boards, but it reaches the right-front stance
+  // knee of the static-plan 2.5 s crawl, which then unloads and slides (method 1 fell at 2.9 s).
+  double margin = 0.2;
+  // k [N·m/rad]: 3 gives 0.6 N·m at the straight angle, within LittleDog's 1 N·m knee limit and
+  // above the 0.1–0.5 N·m (medians) its stance knees carry in torque mode, so the barrier wins
+  // over the height task that stretches the leg.
   double stiffness = 3.0;
   // c [N·m·s/rad]: 0.05 ≈ 0.37 of the critical 2 √(k I) for a knee with its rotor
   // (I ≈ 0.0015 kg·m²), so a swinging knee does not ring on the barrier.
