@@ -9,9 +9,10 @@
 // stride ahead of its hip at the first step, is stretched to the straight angle (+0.263 rad)
 // by 1.9 s while the COG height task holds the body at its reference (servo mode sags ~1 cm and
 // keeps the knee at ≥ 0.59 rad), and the knee comes out at −1.0 rad, MuJoCo's joint limit on
-// the other branch. A leg on the limit cannot fold to lift its foot: every torque-mode fall on
-// the slope, steps, rocks and mesa boards was a hind swing foot stuck there (the knee pressed
-// at −1.0 with its full 1 N·m, the hip swinging the foot 25 cm off its path).
+// the other branch. Every torque-mode fall on the terrain boards had a knee flipped onto its
+// limit: a swing leg there cannot fold to lift its foot (method 1: the knee pressed at the limit
+// with its full 1 N·m, the hip swinging the foot 25 cm off its path), a stance leg there cannot
+// lift the body onto the mesa (method 3).
 //
 // The straight angle θ* of a knee (joint frame = its body frame, axis a) in closed form: with p
 // the foot point in the knee's frame and o the parent joint's origin (where the hip-pitch axis
