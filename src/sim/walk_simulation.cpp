@@ -100,6 +100,11 @@ void WalkSettings::validate() const {
     throw InvalidArgument("walk: stance damping must be finite and >= 0");
   if (!std::isfinite(torque_load_ramp) || torque_load_ramp < 0)
     throw InvalidArgument("walk: torque load ramp must be finite and >= 0, got " + std::to_string(torque_load_ramp));
+  for (const double x : {torque_knee_guard.margin, torque_knee_guard.stiffness, torque_knee_guard.damping})
+    if (!std::isfinite(x) || x < 0)
+      throw InvalidArgument("walk: the knee guard's margin, stiffness and damping must be finite and >= 0, got " +
+                            std::to_string(torque_knee_guard.margin) + ", " + std::to_string(torque_knee_guard.stiffness) +
+                            ", " + std::to_string(torque_knee_guard.damping));
   if (!std::isfinite(torque_joint_damping) || torque_joint_damping < 0)
     throw InvalidArgument("walk: torque joint damping must be finite and >= 0, got " + std::to_string(torque_joint_damping));
   for (const Push& push : pushes) {

@@ -24,6 +24,7 @@ legik_cli_error(huge_lambda "--lambda must be at most 1e3" walk --lambda 1e308 -
 legik_cli_error(missing_robot "robot" walk --robot /nonexistent.json --out ${_out})
 legik_cli_error(unknown_option "--bogus" walk --bogus)
 legik_cli_error(unknown_control "unknown control mode 'bogus'" walk --control bogus --out ${_out})
+legik_cli_error(negative_knee_guard "knee guard's margin, stiffness and damping must be finite and >= 0" walk --control torque --knee-guard -1 --out ${_out})
 legik_cli_error(negative_joint_damping "torque joint damping must be finite and >= 0" walk --control torque --joint-damping -1 --out ${_out})
 legik_cli_error(unknown_terrain "unknown terrain board 'moon'" walk --terrain moon --out ${_out})
 legik_cli_error(map_error_without_terrain "--map-error needs --terrain" walk --map-error 0.01 --out ${_out})

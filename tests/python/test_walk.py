@@ -126,3 +126,12 @@ def test_fast_crawl_settings_walk_as_the_command_line(robot, cli, tmp_path):
         assert walked[SUMMARY_KEYS[key]] == summary[key], key
     with pytest.raises(legik.InvalidArgument, match="bogus"):
         legik.walk_settings(robot, cog_plan="bogus")
+
+
+def test_torque_knee_guard_settings(robot):
+    requires_sim()
+    settings = legik.walk_settings(robot, torque_knee_guard=0.1, torque_knee_guard_stiffness=2.0)
+    assert settings["torque_knee_guard"] == 0.1 and settings["torque_knee_guard_stiffness"] == 2.0
+    assert legik.walk_settings(robot)["torque_knee_guard"] == 0.2  # the default (README, Torque control)
+    with pytest.raises(legik.InvalidArgument, match="knee guard"):
+        legik.walk_settings(robot, torque_knee_guard=float("nan"))
