@@ -312,6 +312,7 @@ void WalkSimulation::settle() {
     terrain.map = *settings_.terrain;
     terrain.swing.clearance = settings_.terrain_clearance;
     terrain.swing.foot_radius = robot_.foot_radius;
+    terrain.step_down.enabled = settings_.control == ControlMode::Servo;  // why: StepDownRules
     gait_ = std::make_unique<CrawlGait>(gait, feet, controller_->cog().head<2>(), terrain);
   } else {
     gait_ = std::make_unique<CrawlGait>(gait, feet, controller_->cog().head<2>());

@@ -383,7 +383,7 @@ TEST(CrawlGaitOnTerrain, PostureChangesTakeAtLeastThreeTenthsOfASecondCentredOnA
   EXPECT_GT(largest_change, 0.005);  // the steps move the body: the test saw changes
 }
 
-// The step-down footholds and pitch (crawl_gait.cpp, kFrontStepDownReach and the two after it),
+// The step-down footholds and pitch (StepDownRules, crawl_gait.hpp),
 // each against the chooser run literally on the rule's own aim and options, on the mesa.
 TEST(CrawlGaitOnTerrain, OnAStepDownFrontFeetReachFurtherHindFeetLandNearerTheRiserAndTheNoseDips) {
   GaitParameters p;
@@ -425,6 +425,23 @@ TEST(CrawlGaitOnTerrain, OnAStepDownFrontFeetReachFurtherHindFeetLandNearerTheRi
   }
   EXPECT_EQ(front_drops, 2);
   EXPECT_EQ(hind_drops, 2);
+  // Turned off (torque mode): the front step-downs land where the chooser puts the nominal
+  // aim, within the 0.15 rad clamp.
+  t.step_down.enabled = false;
+  const CrawlGait plain(p, start, Eigen::Vector2d::Zero(), t);
+  int plain_front_drops = 0;
+  for (int n = 4; n < plain.schedule().quarterCount(); ++n) {
+    const int leg = plain.schedule().swingLeg(n);
+    if (start[leg].x() < 0.0 || plain.nominalTarget(n - 4).z() - plain.nominalTarget(n).z() <= 0.08) continue;
+    ++plain_front_drops;
+    const Eigen::Vector2d ideal = start[leg].head<2>() + Eigen::Vector2d((n / 4 + 1) * p.stride, 0.0);
+    const std::optional<Eigen::Vector3d> literal = chooseFoothold(t.map, ideal, t.footholds);
+    ASSERT_TRUE(literal.has_value()) << n;
+    EXPECT_LT((plain.nominalTarget(n).head<2>() - literal->head<2>()).norm(), 1e-12) << n;
+    const double mid_swing = plain.schedule().liftOffTime(n) + 0.5 * plain.schedule().swingDuration();
+    EXPECT_LE(std::abs(plain.basePitch(mid_swing)), t.max_pitch + 1e-12) << n;
+  }
+  EXPECT_EQ(plain_front_drops, 2);
 }
 
 }  // namespace

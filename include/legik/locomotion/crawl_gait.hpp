@@ -50,13 +50,26 @@ struct GaitDegradation {
   double smallest_margin = 0.0;   // m, smallest COG margin planned (the parameter's if none reduced)
 };
 
+// Footholds and pitch for a step down (a drop of more than 8 cm: the mesa; why in
+// crawl_gait.cpp). They suit a body that sinks onto its legs as servo mode's does when method 1's
+// swing task outranks the COG; torque mode holds the body at its height reference, from where a
+// front foothold further ahead is out of reach (measured on the mesa: torque-mode method 1 fell at
+// 39.65 s with them, crossed without), so the walk turns them off in torque mode.
+struct StepDownRules {
+  bool enabled = true;
+  double front_reach = 0.04;       // m, a front foot stepping down aims this much further ahead
+  double hind_wall_radius = 0.02;  // m, a hind foot stepping down may land this near a wall's foot
+  double front_pitch = 0.25;       // rad nose down (about +y) at least, while a front foot steps down
+};
+
 // The ground the gait plans on. `swing.min_lift` is replaced by the gait's lift_height.
 struct GaitTerrain {
   HeightMap map;
   FootholdOptions footholds;
   SwingClearance swing;
-  // rad, the base pitch the gait may ask for (|·|); a front foot stepping down asks for 0.25 nose
-  // down, to reach (crawl_gait.cpp, kFrontStepDownPitch)
+  StepDownRules step_down;
+  // rad, the base pitch the gait may ask for (|·|); a front foot stepping down asks for
+  // step_down.front_pitch, beyond it, to reach
   double max_pitch = 0.15;
 };
 

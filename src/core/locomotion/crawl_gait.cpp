@@ -65,17 +65,14 @@ constexpr double kStepDown = 0.08;
 // foothold 3.8 cm past the mesa's edge the leg was stretched to 0.172 m (its reach 0.177 m), the
 // body sank 4.7 cm and the standing hind knee saturated, and method 1 fell at 45.9 s. Two
 // footholds move that landing back under the hip:
-//  - a front foot stepping down aims kFrontStepDownReach further ahead (front legs reach forward),
+//  - a front foot stepping down aims StepDownRules::front_reach (4 cm) further ahead (front legs reach forward),
 //    so the triangles of the next swings, and the COG holds in them, lie further ahead;
-//  - a hind foot stepping down may land kHindStepDownWallRadius from a wall's foot instead of
+//  - a hind foot stepping down may land StepDownRules::hind_wall_radius (2 cm) from a wall's foot instead of
 //    FootholdOptions::wall_radius: the foot sphere (1.03 cm) still clears the riser by 1 cm on its
 //    vertical descent, and the landing moves 1.5 cm nearer its hip.
-// Then the base pitches at least kFrontStepDownPitch nose down while a front foot steps down:
+// Then the base pitches at least StepDownRules::front_pitch (0.25 rad) nose down while a front foot steps down:
 // the front hip, lowered by 0.101 m · sin(pitch), reaches a target now further ahead (at the
 // 0.15 rad terrain clamp the front leg was stretched to 0.171 m and the walk fell at 39.6 s).
-constexpr double kFrontStepDownReach = 0.04;       // m
-constexpr double kHindStepDownWallRadius = 0.02;   // m
-constexpr double kFrontStepDownPitch = 0.25;       // rad, nose down (a positive rotation about +y)
 
 }  // namespace
 
@@ -140,14 +137,15 @@ void CrawlGait::chooseFootholds(const FootPositions& feet) {
       f[leg] = c;
       return inradius(supportTriangle(f, schedule_.swingLeg(n + 1))) >= p.stability_margin;
     };
-    // A step down (judged at the nominal foothold): see kFrontStepDownReach.
+    // A step down (judged at the nominal foothold): see StepDownRules above.
     FootholdOptions options = terrain_.footholds;
     Eigen::Vector2d aim = ideal;
-    if (nominal_[n][leg].z() - (map.height(ideal) + above) > kStepDown) {
+    const StepDownRules& rules = terrain_.step_down;
+    if (rules.enabled && nominal_[n][leg].z() - (map.height(ideal) + above) > kStepDown) {
       if (isFrontLeg(feet, leg))
-        aim.x() += kFrontStepDownReach;
+        aim.x() += rules.front_reach;
       else
-        options.wall_radius = std::min(options.wall_radius, kHindStepDownWallRadius);
+        options.wall_radius = std::min(options.wall_radius, rules.hind_wall_radius);
     }
     const std::optional<Eigen::Vector3d> chosen = chooseFoothold(map, aim, options, keepsMargin);
     if (!chosen) {
@@ -168,8 +166,8 @@ void CrawlGait::chooseFootholds(const FootPositions& feet) {
     pitch_[k] = std::clamp(-std::atan(foreAftSlope(f)) + std::atan(slope0), -terrain_.max_pitch, terrain_.max_pitch);
     if (k > q_count) continue;
     const int leg = schedule_.swingLeg(k - 1);
-    if (isFrontLeg(feet, leg) && nominal_[k - 1][leg].z() - f[leg].z() > kStepDown)
-      pitch_[k] = std::max(pitch_[k], kFrontStepDownPitch);
+    if (terrain_.step_down.enabled && isFrontLeg(feet, leg) && nominal_[k - 1][leg].z() - f[leg].z() > kStepDown)
+      pitch_[k] = std::max(pitch_[k], terrain_.step_down.front_pitch);
   }
 }
 
