@@ -358,6 +358,15 @@ FoundLegs findLegs(const Model& model, const UrdfFile& file, const std::string& 
     }
   orderLegs(out.legs);
   nameLegs(model, out.legs);
+  // A foot at its hip (a guessed foot at the joint itself) is moved by no joint of the leg: the
+  // stance, the servo rule and the gait's scale would all be 0. Found by fuzz/robot_describer_fuzzer.
+  for (const FoundLeg& leg : out.legs)
+    if (!(leg.report.length > 0))
+      fail("leg " + quoted(leg.report.name) + ": its foot is at its hip " + quoted(leg.report.hip_joint) +
+           ", so no joint of the leg moves it" +
+           (leg.report.foot_guessed ? " (nothing marks the foot, so it is " + leg.report.foot_rule +
+                                          "): mark it with a sphere <collision> or a <frame>"
+                                    : ""));
   return out;
 }
 

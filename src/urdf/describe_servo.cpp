@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "describe_steps.hpp"
+#include "legik/error.hpp"
 #include "legik/model/configuration.hpp"
 #include "legik/model/dynamics.hpp"
 #include "legik/model/kinematics.hpp"
@@ -46,7 +47,8 @@ bool revolute(const Model& model, int j) { return model.body(Model::bodyOfJoint(
 
 }  // namespace
 
-ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const Eigen::VectorXd& stance, DescribedServo& report) {
+ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const Eigen::VectorXd& stance, DescribedServo& report,
+                         const std::string& source) {
   const int n = model.jointCount();
   Configuration q = Configuration::neutral(model);
   q.joints = stance;
@@ -69,6 +71,9 @@ ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const 
   }
   ServoSettings servo;
   servo.kp = roundUp(report.weight_share * compliance / rules::max_static_sag, 3);
+  // The model's mass is positive (ModelBuilder), so only the joints can make the rule give 0.
+  if (!(servo.kp > 0))
+    throw ModelError(source + ": the servo rule gives no stiffness: no revolute joint of a leg moves its foot vertically at the stance");
   report.sag = report.weight_share * compliance / servo.kp;
 
   // The joint-space inertia with the base held (a stance leg's body stays put), revolute joints.

@@ -36,7 +36,8 @@ struct FoundLegs {
   std::vector<std::string> unplaced_joints;
 };
 
-// The legs of `model` (built from `file`); `source` names the URDF in errors. Throws ModelError.
+// The legs of `model` (built from `file`); `source` names the URDF in errors. Throws ModelError
+// (no legs, a leg without joints, a leg whose foot is at its hip, ...).
 FoundLegs findLegs(const Model& model, const UrdfFile& file, const std::string& source);
 
 // The stance joint angles (model order, rounded to 1e-4 rad) putting every foot under its hip
@@ -46,7 +47,10 @@ FoundLegs findLegs(const Model& model, const UrdfFile& file, const std::string& 
 Eigen::VectorXd solveStance(const Model& model, std::vector<FoundLeg>& legs, double& foot_depth, const std::string& source);
 
 // Servo gains and armature for `stance` (describe_rules), and each leg's vertical compliance.
-ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const Eigen::VectorXd& stance, DescribedServo& report);
+// Throws ModelError naming `source` when the rule gives no stiffness (no revolute joint moves a
+// foot vertically).
+ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const Eigen::VectorXd& stance, DescribedServo& report,
+                         const std::string& source);
 
 // The joints without a URDF effort and the limit the rule gives them (N·m or N).
 double torqueFill(const Model& model, int leg_count, double leg_length, std::vector<std::string>& joints);

@@ -67,7 +67,7 @@ DescribedRobot describeRobot(UrdfFile file, const std::string& urdf_path) {
   d.name = model.name();
   d.urdf_path = urdf_path;
   for (int j = 0; j < model.jointCount(); ++j) d.stance[model.jointName(j)] = stance[j];
-  d.servo = detail::servoGains(model, found.legs, stance, out.servo);
+  d.servo = detail::servoGains(model, found.legs, stance, out.servo, urdf_path);
   out.torque_fill = detail::torqueFill(model, static_cast<int>(found.legs.size()), out.leg_length, out.torque_filled);
   for (const std::string& joint : out.torque_filled) d.torque_limits[joint] = out.torque_fill;
   d.gait = detail::scaledGait(out.leg_length, found.legs);

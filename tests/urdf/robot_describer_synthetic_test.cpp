@@ -220,6 +220,25 @@ TEST(RobotDescriberSynthetic, BadUrdfsGiveOneLineErrors) {
         "the root link 'world' is massless and joined to 'body' by the movable joint 'slide'");
 }
 
+// Found by fuzz/robot_describer_fuzzer: a bipedbot cut down to one leg of one joint, its child
+// link a leaf without geometry, was described with a foot at the hip, a leg 0 m long, kp 0, a
+// sag of "-nan mm" and a gait period of 0 s. Such a leg, and a servo rule giving no stiffness,
+// are refused naming the URDF.
+TEST(RobotDescriberSynthetic, FootAtItsHipAndNoStiffnessAreRefused) {
+  const std::string stub = joint("stub", "revolute", "body", "stub_link", "0 0 -0.15", "0 1 0", -1, 1) + "<link name=\"stub_link\">" +
+                           inertial(0.1) + "</link>";
+  expectError("stub", testing::quadrupedUrdf(testing::synthQuadruped(), stub),
+              "its foot is at its hip 'stub', so no joint of the leg moves it (nothing marks the foot, so it is the origin of the "
+              "leaf link 'stub_link'): mark it with a sphere <collision> or a <frame>");
+  // Legs of one vertical slide each: they stand, but no revolute joint carries the weight.
+  std::string slides = "<?xml version=\"1.0\"?><robot name=\"slides\"><link name=\"body\">" + inertial(2.0) + "</link>";
+  for (const auto& [leg, at] : {std::pair{"fl", "0.1 0.05 0"}, {"fr", "0.1 -0.05 0"}, {"hl", "-0.1 0.05 0"}, {"hr", "-0.1 -0.05 0"}})
+    slides += joint(std::string(leg) + "_slide", "prismatic", "body", std::string(leg) + "_shank", at, "0 0 1", -0.05, 0.05) +
+              "<link name=\"" + leg + "_shank\">" + inertial(0.1) + testing::sphere("0 0 -0.1", 0.01) + "</link>";
+  expectError("slides", slides + "</robot>",
+              "the servo rule gives no stiffness: no revolute joint of a leg moves its foot vertically at the stance");
+}
+
 // Found by fuzz/robot_describer_fuzzer: a joint named "fl_hi\xff\xff\xff\xfftch" was described, and
 // writing the description then threw nlohmann's type_error (JSON strings are UTF-8), no legik
 // error naming the URDF. A name the description would hold must be UTF-8; others may be anything.

@@ -126,8 +126,9 @@ struct DescribedRobot {
 // that does not load (not a tree, ...), has no legs, hangs a foot-like sphere from the base by
 // fixed joints only (a leg without joints), a leg whose stance has no solution inside its
 // joint limits, or a name it would write (the robot's, a joint's, a leg's, its foot link or
-// frame) that is not valid UTF-8, which JSON cannot hold. Describes robots of any number of legs
-// (a description loads with three or more).
+// frame) that is not valid UTF-8, which JSON cannot hold, a leg whose foot is at its hip, or a
+// servo rule giving no stiffness (no revolute joint moving a foot vertically).
+// Describes robots of any number of legs (a description loads with three or more).
 DescribedRobot describeRobot(const std::string& urdf_path);
 // The same for a URDF already read (readUrdfFile, readUrdfString): `urdf_path` names it in the
 // errors and is the description's "urdf".
