@@ -238,6 +238,7 @@ const std::vector<MetricField>& metricFields() {
       LEGIK_METRIC(gait),
       LEGIK_METRIC(stance_centre_travel_max),
       LEGIK_METRIC(clamped_commands),
+      LEGIK_METRIC(deferred_commands),
       LEGIK_METRIC(smallest_command_scale),
       LEGIK_METRIC(foothold_fallbacks),
       LEGIK_METRIC(final_heading_error),

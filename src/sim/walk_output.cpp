@@ -133,6 +133,7 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"gait", m.gait},
                  {"stance_centre_travel_max", m.stance_centre_travel_max},
                  {"clamped_commands", m.clamped_commands},
+                 {"deferred_commands", m.deferred_commands},
                  {"smallest_command_scale", m.smallest_command_scale},
                  {"foothold_fallbacks", m.foothold_fallbacks},
                  {"command_segments", segments(m)},
@@ -206,6 +207,7 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
                                             : fixed(1e3 * m.goal_distance, 1) + " / " + fixed(m.goal_heading_error * 180.0 / M_PI, 2);
        }},
       {"commands clamped", [](const WalkMetrics& m) { return std::to_string(m.clamped_commands); }},
+      {"commands deferred to the cycle end", [](const WalkMetrics& m) { return std::to_string(m.deferred_commands); }},
       {"MuJoCo warnings", [](const WalkMetrics& m) { return std::to_string(m.physics_warnings); }},
       {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},
       {"wall / physics floor", [&](const WalkMetrics& m) { return m.floor_ratio > 0 ? fixed(m.floor_ratio, 2) : std::string("-"); }},

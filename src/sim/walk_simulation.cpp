@@ -582,6 +582,7 @@ WalkMetrics WalkSimulation::metrics() const {
     metrics.gait_rejected_measurements = degraded.rejected_measurements;
     metrics.gait_smallest_margin = degraded.smallest_margin;
     metrics.clamped_commands = degraded.clamped_commands;
+    metrics.deferred_commands = degraded.deferred_commands;
     metrics.smallest_command_scale = degraded.smallest_command_scale;
     metrics.foothold_fallbacks = degraded.foothold_fallbacks;
   }

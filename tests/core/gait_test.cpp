@@ -632,6 +632,80 @@ TEST(Gait, ACommandBeyondTheStepLimitIsScaledToItAndReported) {
   EXPECT_NEAR(gait.commandTarget().vx, scaled.vx, 1e-15);  // unchanged
 }
 
+// The support regions a walk stands on while a leg swings, from the gait's own plan with ideal
+// tracking (the oracle for plannedSupportRoom's kinematic forecast): the smallest inradius.
+double minSwingRoom(const std::vector<Tick>& ticks) {
+  double worst = std::numeric_limits<double>::infinity();
+  for (const Tick& k : ticks)
+    if (!k.phase.swinging.empty()) worst = std::min(worst, SupportPolygon::ofFeet(k.feet, k.phase.stance).inradius());
+  return worst;
+}
+
+TEST(Gait, PlannedSupportRoomIsTheRoomTheWalkStandsOn) {
+  const FootPositions feet = littleDogFeet();
+  for (const VelocityCommand& u : {VelocityCommand{0.0133, 0.0, 0.0}, VelocityCommand{0.0, 0.0, 0.06},
+                                   VelocityCommand{0.005, 0.004, -0.03}}) {
+    Gait gait(crawl(3), feet, startPose(feet));
+    const double forecast = gait.plannedSupportRoom(u);
+    const std::vector<Tick> ticks = commanded(gait, 18.0, u);
+    EXPECT_NEAR(minSwingRoom(ticks), forecast, 1e-9) << u.vx << " " << u.vy << " " << u.wz;
+  }
+}
+
+// Turning in place at the 6 s pace at 0.15 rad/s (0.9 rad per cycle) skews the triangles below
+// the room the COG plan needs (fell within 5 s in MuJoCo with every foot within reach): scaled
+// down to where the room is exactly twice the margin, and the walk then keeps the full margin.
+TEST(Gait, ATurnBeyondTheSupportsRoomIsScaledToItAndReported) {
+  const FootPositions feet = littleDogFeet();
+  Gait gait(crawl(3), feet, startPose(feet));  // no reach limit: balance alone
+  const VelocityCommand turn{0.0, 0.0, 0.15};
+  ASSERT_LT(gait.plannedSupportRoom(turn), 0.03);
+  const double scale = gait.commandScale(turn);
+  ASSERT_LT(scale, 1.0);
+  EXPECT_NEAR(gait.plannedSupportRoom({0.0, 0.0, scale * 0.15}), 0.03, 1e-6);
+  EXPECT_LT(gait.plannedSupportRoom({0.0, 0.0, 1.01 * scale * 0.15}), 0.03);
+  gait.setCommand(turn);
+  EXPECT_EQ(gait.degradation().clamped_commands, 1);
+  EXPECT_NEAR(gait.commandTarget().wz, scale * 0.15, 1e-15);
+  const std::vector<Tick> ticks = run(gait, 18.0);
+  EXPECT_GE(minSwingMargin(ticks), 0.015 - 1e-9);
+  EXPECT_EQ(gait.degradation().reduced_margins, 0);
+}
+
+// A change while a cycle is under way waits for the cycle's end: the cycle's steps land where the
+// command they started under puts them (the footprint carried by that command's frame to the
+// cycle's end, the literal arc), and the change applies at the end. Before the cycle's first
+// lift-off a change applies at once.
+TEST(Gait, ACommandChangeMidCycleWaitsForTheCyclesEnd) {
+  const FootPositions feet = littleDogFeet();
+  const VelocityCommand walk{0.0133, 0.0, 0.0}, stop{0.0, 0.0, 0.0};
+  Gait gait(crawl(0), feet, startPose(feet));
+  gait.setCommand(walk);
+  Driver drive{gait};
+  drive.run(0.5);  // the first lift-off (hr) is at 0.75 s
+  gait.setCommand({0.0, 0.0, 0.02});
+  EXPECT_TRUE(std::isnan(gait.commandDeferredUntil()));
+  EXPECT_EQ(gait.commandTarget().wz, 0.02);
+  gait.setCommand(walk);
+  drive.run(1.5);  // hr in the air
+  gait.setCommand(stop);
+  EXPECT_EQ(gait.commandDeferredUntil(), 6.0);
+  EXPECT_EQ(gait.commandTarget().vx, 0.0);  // what was asked
+  EXPECT_EQ(gait.degradation().deferred_commands, 1);
+  drive.run(5.99);
+  EXPECT_NEAR(gait.command().vx, walk.vx, 1e-6);  // still walking the cycle
+  const PlanarPose at_end = gait.headingFrame().predict(6.0);
+  drive.run(6.01);
+  ASSERT_EQ(gait.landed().size(), 4u);
+  for (const PlannedStep& s : gait.landed()) {
+    const Eigen::Vector2d expected = at_end.toWorld(feet[s.leg].head<2>() - centroidOf(feet));
+    EXPECT_LT((s.target.head<2>() - expected).norm(), 1e-9) << s.leg;
+  }
+  drive.run(7.0);
+  EXPECT_TRUE(std::isnan(gait.commandDeferredUntil()));
+  EXPECT_LT(gait.command().vx, 0.5 * walk.vx);  // blending to the stop since 6 s
+}
+
 TEST(Gait, AnOpenEndedWalkStandsOnAZeroCommandAndStartsAgain) {
   const FootPositions feet = littleDogFeet();
   GaitSettings s = crawl(0);

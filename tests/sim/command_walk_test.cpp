@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include "support/command_walk.hpp"
 
@@ -16,22 +18,27 @@ using testing::CommandWalk;
 using testing::runCommandWalk;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A quarter turn in place at 0.25 rad/s: the yaw changes by the command's integral (π/2) within
-// 5°, the base stays within 3 cm of where it stood (issue 17, target 1).
+// A quarter turn in place at 0.25 rad/s: the yaw changes by the command's integral within 5°,
+// the base stays within 3 cm of where it stood (issue 17, target 1). The stop at π/2 / 0.25 =
+// 6.28 s comes inside the cycle [6, 7.2) s and waits for its end (Gait::setCommand), so the
+// integral runs to 7.2 s: 1.8 rad. The same turn stopped at a cycle's start: π/2.
 TEST(CommandWalk, TurnsInPlaceByTheCommandsIntegral) {
-  const double rate = 0.25, angle = std::numbers::pi / 2;
-  for (ControlMode control : {ControlMode::Servo, ControlMode::Torque}) {
-    SCOPED_TRACE(toString(control));
-    CommandWalk w;
-    w.control = control;
-    w.commands = {{0.0, {0.0, 0.0, rate}}, {angle / rate, {}}};
-    w.duration = angle / rate + 3 * w.period;
-    const WalkMetrics m = runCommandWalk(w);
-    EXPECT_FALSE(m.fell) << m.end;
-    EXPECT_NEAR(m.turned, angle, 5 * kDeg);
-    EXPECT_LT(m.base_drift, 0.03);
-    EXPECT_EQ(m.clamped_commands, 0);
-  }
+  const double rate = 0.25;
+  for (ControlMode control : {ControlMode::Servo, ControlMode::Torque})
+    for (const double stop : {std::numbers::pi / 2 / rate, 6.0}) {
+      SCOPED_TRACE(std::string(toString(control)) + " stop at " + std::to_string(stop));
+      CommandWalk w;
+      w.control = control;
+      w.commands = {{0.0, {0.0, 0.0, rate}}, {stop, {}}};
+      w.duration = stop + 3 * w.period;
+      const WalkMetrics m = runCommandWalk(w);
+      EXPECT_FALSE(m.fell) << m.end;
+      const double applied = std::ceil(stop / w.period - 1e-9) * w.period;
+      EXPECT_NEAR(m.turned, rate * applied, 5 * kDeg);
+      EXPECT_LT(m.base_drift, 0.03);
+      EXPECT_EQ(m.clamped_commands, 0);
+      EXPECT_EQ(m.deferred_commands, applied > stop ? 1 : 0);
+    }
 }
 
 // A quarter of the circle of target 2 (vx 0.05 m/s, 0.25 rad/s: radius 0.2 m): the mean
@@ -45,6 +52,23 @@ TEST(CommandWalk, FollowsACircleAtTheCommandedVelocities) {
   ASSERT_FALSE(m.command_segments.empty());
   EXPECT_LT(testing::worstVelocityError(m), 0.10);
   EXPECT_NEAR(m.turned, std::numbers::pi / 2, 10 * kDeg);
+}
+
+// Changes right after the hind foot's step at the paper's 6 s pace (the hind-right foot lands a
+// stride ahead at 1.6 s): a stop at 1.5 s and a side step at 2 s both fell within 6.5 s when the
+// rest of the cycle was re-planned for them; waiting for the cycle's end, both stand, and the
+// stop leaves the robot standing still by the end.
+TEST(CommandWalk, ChangesRightAfterTheHindStepAtTheStaticPaceDoNotFall) {
+  for (const auto& [at, change] : {std::pair{1.5, VelocityCommand{}}, std::pair{2.0, VelocityCommand{0.0, 0.01, 0.0}}}) {
+    SCOPED_TRACE(at);
+    CommandWalk w;
+    w.period = 6.0;
+    w.commands = {{0.0, {0.08 / 6.0, 0.0, 0.0}}, {at, change}};
+    w.duration = 14.0;
+    const WalkMetrics m = runCommandWalk(w);
+    EXPECT_FALSE(m.fell) << m.end;
+    EXPECT_EQ(m.deferred_commands, 1);
+  }
 }
 
 // Sideways 3 cycles and back (target 3, shortened): each segment's vy within 10 %.

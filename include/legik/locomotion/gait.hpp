@@ -133,6 +133,7 @@ struct GaitDegradation {
   double smallest_margin = 0.0;   // m, smallest COG margin planned (the parameter's if none reduced)
   int clamped_commands = 0;       // setCommand calls scaled down to the gait's limits
   double smallest_command_scale = 1.0;  // the strongest such scaling (1: none)
+  int deferred_commands = 0;      // changes that waited for the end of the cycle under way
   int foothold_fallbacks = 0;     // terrain: steps with no qualifying foothold (the nominal kept)
 };
 
@@ -183,15 +184,38 @@ class Gait {
   // --- The command (body frame), blended in over settings.command_blend. ---
   // Before the walk's start (no update yet) it applies at once, without a blend. Non-finite
   // components are ignored; a command beyond settings.max_step per cycle is scaled down to it.
-  // Both are counted in degradation(). Takes effect on footholds from the next re-plan.
+  // Both are counted in degradation(). Takes effect on footholds from the next re-plan, except
+  // while a cycle is under way (a step of it has lifted off and another has not): then it waits
+  // for that cycle's end (commandDeferredUntil(); counted in degradation()). The cycle's landed
+  // steps were placed for the command they were planned with (the first leg of a crawl a whole
+  // stride ahead), and re-planning only its other steps leaves that foot out of place: at the
+  // 6 s pace a stop, a slow-down, a reversal or a side step right after the hind foot's step
+  // fell within 4.5 s, and at the 1.2 s pace a stop or a reversal fell (a check of the re-planned
+  // support regions' room did not tell those walks from the ones that stood). A later command
+  // replaces a waiting one. The cost: a change takes effect up to one cycle late.
   void setCommand(const VelocityCommand& command);
-  const VelocityCommand& commandTarget() const { return frame_.filter().target(); }
+  // When a command waiting for its cycle's end applies (s); NaN: none waits.
+  double commandDeferredUntil() const { return command_waiting_ ? command_waiting_until_ : std::numeric_limits<double>::quiet_NaN(); }
+  // The command last set (after its clamp), waiting or applied.
+  const VelocityCommand& commandTarget() const { return command_waiting_ ? waiting_command_ : frame_.filter().target(); }
   // The frame's twist now (the filtered command) and its pose.
   VelocityCommand command() const { return frame_.velocity(); }
   const HeadingFrame& headingFrame() const { return frame_; }
   // The largest command in the direction of u the gait can walk (max_step), as the scale s ∈
   // (0, 1] with s·u within it.
+  // Two limits: leg reach (settings.max_step) and balance: a walk at s·u from the footprint must
+  // stand, in every swing of its first cycles, on a support region whose inradius is at least
+  // twice settings.stability_margin, so that the COG plan keeps its full margin (BalancePlan holds
+  // keep min(margin, inradius / 2)). Turning in place at the 6 s pace, 0.15 rad/s (0.9 rad per
+  // cycle) fell within 5 s: every foot reached, but the triangles had skewed to 2.7 cm inradius.
+  // The balance limit applies only where it can help: when the footprint itself has that room,
+  // and to gaits with three feet down in every swing (line or point support is the dynamic
+  // plan's to judge).
   double commandScale(const VelocityCommand& u) const;
+  // The smallest inradius of the support regions the swings of a walk at the constant command u
+  // stand on, from the footprint over its first three cycles, every foot landing on its planned
+  // foothold; +∞ if some swing has fewer than three feet down.
+  double plannedSupportRoom(const VelocityCommand& u) const;
 
   // --- Each tick ---
   // Advances the heading frame to t and re-plans (replan) when t has passed a contact switch or
@@ -255,6 +279,10 @@ class Gait {
   void planPosture(double now);
   PlannedStep& stepAt(int i) { return steps_[(step_head_ + i) % steps_.size()]; }
   double anchorTime(const PlannedStep& s) const;
+  // Sets the (already clamped) command as the filter's target and asks for a re-plan.
+  void applyCommand(const VelocityCommand& u);
+  // The end of the cycle under way (a step of it has lifted off, another has not); NaN: none.
+  double cycleUnderWayEnd() const;
   // Throws (construction only): plans the walk ahead from the default command with ideal tracking.
   void checkPlan();
 
@@ -267,6 +295,10 @@ class Gait {
   FixedVector<double, kMaxLegs> above_ground_;  // foot centre above the ground at the start
   HeadingFrame frame_;
   bool started_ = false;   // update() has run: commands blend
+  // A command waiting for the end of the cycle under way (setCommand).
+  bool command_waiting_ = false;
+  VelocityCommand waiting_command_;
+  double command_waiting_until_ = 0.0;
   // The steps: a ring buffer in lift-off order, fixed capacity.
   std::vector<PlannedStep> steps_;
   int step_head_ = 0, step_count_ = 0;

@@ -108,6 +108,7 @@ struct WalkMetrics {
   int gait_rejected_measurements = 0;
   double gait_smallest_margin = 0.0;                // m, smallest COG margin planned
   int clamped_commands = 0;                         // commands scaled to the gait's limits
+  int deferred_commands = 0;                        // changes that waited for the end of the cycle under way
   double smallest_command_scale = 1.0;
   // Terrain: the smallest footClearance of a swing foot over the physics ground, actual and
   // planned, over the swing samples more than 2 cm (xy) from that swing's lift-off and

@@ -186,22 +186,74 @@ Gait::Gait(const GaitSettings& settings, const FootPositions& feet, const Planar
 }
 
 double Gait::commandScale(const VelocityCommand& u) const {
-  if (!std::isfinite(settings_.max_step)) return 1.0;
-  // The farthest any foothold moves in one cycle at the command s·u: |Δp + (R(Δψ) − I) r_i|.
-  const auto farthest = [&](double s) {
-    const VelocityCommand v{s * u.vx, s * u.vy, s * u.wz};
-    const PlanarPose moved = integrateCommand(PlanarPose{}, v, settings_.pattern.period);
-    double d = 0.0;
-    for (const Eigen::Vector2d& r : footprint_) d = std::max(d, (moved.toWorld(r) - r).norm());
-    return d;
+  const auto scaled = [&](double s) { return VelocityCommand{s * u.vx, s * u.vy, s * u.wz}; };
+  // The largest s in [0, 1] with ok(s), ok(0) holding (bisection: the limits grow with s).
+  const auto largest = [](const auto& ok) {
+    if (ok(1.0)) return 1.0;
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (ok(mid) ? lo : hi) = mid;
+    }
+    return lo;
   };
-  if (farthest(1.0) <= settings_.max_step) return 1.0;
-  double lo = 0.0, hi = 1.0;  // farthest(lo) within the limit, farthest(hi) beyond it
-  for (int i = 0; i < 40; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (farthest(mid) <= settings_.max_step ? lo : hi) = mid;
+  double scale = 1.0;
+  if (std::isfinite(settings_.max_step)) {
+    // The farthest any foothold moves in one cycle at the command s·u: |Δp + (R(Δψ) − I) r_i|.
+    scale = largest([&](double s) {
+      const PlanarPose moved = integrateCommand(PlanarPose{}, scaled(s), settings_.pattern.period);
+      double d = 0.0;
+      for (const Eigen::Vector2d& r : footprint_) d = std::max(d, (moved.toWorld(r) - r).norm());
+      return d <= settings_.max_step;
+    });
   }
-  return lo;
+  const double need = 2.0 * settings_.stability_margin;
+  if (need > 0.0 && plannedSupportRoom(scaled(scale)) < need && plannedSupportRoom({}) >= need)
+    scale *= largest([&](double s) { return plannedSupportRoom(scaled(s * scale)) >= need; });
+  return scale;
+}
+
+double Gait::plannedSupportRoom(const VelocityCommand& u) const {
+  constexpr int kCycles = 3;
+  const GaitPattern& p = settings_.pattern;
+  struct Landing {
+    int leg;
+    double lift_off, touch_down;
+    Eigen::Vector3d target;
+  };
+  FixedVector<Landing, kCycles * kMaxLegs> steps;
+  for (int k = 0; k < kCycles; ++k)
+    for (int leg = 0; leg < legs_; ++leg) {
+      if (p.swing[leg] <= 0.0) continue;
+      const double lift = (k + p.lift_off[leg]) * p.period, touch = lift + p.swing[leg] * p.period;
+      const double anchor = settings_.footsteps.anchor == FootholdAnchor::CycleEnd ? (k + 1) * p.period
+                                                                                   : touch + 0.5 * p.stanceDuration(leg);
+      const Eigen::Vector2d at = integrateCommand(PlanarPose{}, u, anchor).toWorld(footprint_[leg]);
+      steps.push_back({leg, lift, touch, Eigen::Vector3d(at.x(), at.y(), 0.0)});
+    }
+  double room = std::numeric_limits<double>::infinity();
+  for (const Landing& swing : steps) {
+    // Just after this lift-off: the legs not in the air, each where its last step landed.
+    const double t = swing.lift_off + kSameTime;
+    LegSet stance = LegSet::all(legs_);
+    FootPositions feet;
+    double landed_at[kMaxLegs];
+    for (int leg = 0; leg < legs_; ++leg) {
+      feet.push_back(Eigen::Vector3d(footprint_[leg].x(), footprint_[leg].y(), 0.0));
+      landed_at[leg] = -std::numeric_limits<double>::infinity();
+    }
+    for (const Landing& s : steps) {
+      if (s.lift_off <= t && t < s.touch_down) stance.erase(s.leg);
+      if (s.touch_down <= t && s.touch_down > landed_at[s.leg]) {
+        landed_at[s.leg] = s.touch_down;
+        feet[s.leg] = s.target;
+      }
+    }
+    if (stance.count() < 3) return std::numeric_limits<double>::infinity();
+    const SupportPolygon region = SupportPolygon::ofFeet(feet, stance);
+    room = std::min(room, region.hasArea() ? region.inradius() : 0.0);
+  }
+  return room;
 }
 
 void Gait::setCommand(const VelocityCommand& command) {
@@ -216,6 +268,23 @@ void Gait::setCommand(const VelocityCommand& command) {
     degradation_.smallest_command_scale = std::min(degradation_.smallest_command_scale, scale);
     u = {scale * u.vx, scale * u.vy, scale * u.wz};
   }
+  if (started_) {
+    const VelocityCommand& now = frame_.filter().target();
+    if (!command_waiting_ && u.vx == now.vx && u.vy == now.vy && u.wz == now.wz) return;  // no change
+    const double until = cycleUnderWayEnd();
+    if (!std::isnan(until)) {
+      if (!command_waiting_) ++degradation_.deferred_commands;
+      command_waiting_ = true;
+      waiting_command_ = u;
+      command_waiting_until_ = until;
+      return;
+    }
+  }
+  command_waiting_ = false;
+  applyCommand(u);
+}
+
+void Gait::applyCommand(const VelocityCommand& u) {
   const VelocityCommand before = frame_.filter().target();
   frame_.filter().setTarget(u);
   if (!started_) frame_.filter().reset(u);  // before the walk: at once
@@ -225,8 +294,26 @@ void Gait::setCommand(const VelocityCommand& command) {
     next_event_ = -std::numeric_limits<double>::infinity();
 }
 
+double Gait::cycleUnderWayEnd() const {
+  long cycle = -1;  // the latest cycle with a step in the air or landed
+  double cycle_start = 0.0;
+  for (int i = 0; i < step_count_; ++i) {
+    const PlannedStep& s = step(i);
+    if (s.started && s.cycle > cycle) cycle = s.cycle, cycle_start = s.cycle_start;
+  }
+  if (!landed_.empty() && landed_.back().cycle > cycle) cycle = landed_.back().cycle, cycle_start = landed_.back().cycle_start;
+  if (cycle < 0) return std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < step_count_; ++i)
+    if (!step(i).started && step(i).cycle == cycle) return cycle_start + settings_.pattern.period;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 bool Gait::update(double t, const FootPositions& measured_feet, const Eigen::Vector2d& cog_velocity) {
   started_ = true;
+  if (command_waiting_ && t >= command_waiting_until_ - kSameTime) {
+    command_waiting_ = false;
+    applyCommand(waiting_command_);
+  }
   // A fixed walk's heading frame stops once its last cycle has ended (its footholds are down):
   // the robot stands, and its heading reference with it.
   if (finished_ && t >= next_cycle_start_ && !frame_.velocity().isZero()) {
