@@ -672,8 +672,8 @@ TEST(Gait, ATurnBeyondTheSupportsRoomIsScaledToItAndReported) {
   EXPECT_EQ(gait.degradation().reduced_margins, 0);
 }
 
-// A change while a cycle is under way waits for the cycle's end: the cycle's steps land where the
-// command they started under puts them (the footprint carried by that command's frame to the
+// A change while a cycle is under way that moves the footprint at its end by more than twice the
+// margin waits for the cycle's end: the cycle's steps land where the command they started under puts them (the footprint carried by that command's frame to the
 // cycle's end, the literal arc), and the change applies at the end. Before the cycle's first
 // lift-off a change applies at once.
 TEST(Gait, ACommandChangeMidCycleWaitsForTheCyclesEnd) {
@@ -688,6 +688,13 @@ TEST(Gait, ACommandChangeMidCycleWaitsForTheCyclesEnd) {
   EXPECT_EQ(gait.commandTarget().wz, 0.02);
   gait.setCommand(walk);
   drive.run(1.5);  // hr in the air
+  // A small change moves the footprint at the cycle's end by less than twice the margin (0.0013
+  // m/s for 4.5 s: 6 mm): at once. A stop moves it by 6 cm: it waits.
+  gait.setCommand({0.012, 0.0, 0.0});
+  EXPECT_TRUE(std::isnan(gait.commandDeferredUntil()));
+  EXPECT_EQ(gait.commandTarget().vx, 0.012);
+  gait.setCommand(walk);
+  EXPECT_TRUE(std::isnan(gait.commandDeferredUntil()));
   gait.setCommand(stop);
   EXPECT_EQ(gait.commandDeferredUntil(), 6.0);
   EXPECT_EQ(gait.commandTarget().vx, 0.0);  // what was asked

@@ -18,27 +18,25 @@ using testing::CommandWalk;
 using testing::runCommandWalk;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A quarter turn in place at 0.25 rad/s: the yaw changes by the command's integral within 5°,
-// the base stays within 3 cm of where it stood (issue 17, target 1). The stop at π/2 / 0.25 =
-// 6.28 s comes inside the cycle [6, 7.2) s and waits for its end (Gait::setCommand), so the
-// integral runs to 7.2 s: 1.8 rad. The same turn stopped at a cycle's start: π/2.
+// A quarter turn in place at 0.25 rad/s: the yaw changes by the command's integral (π/2) within
+// 5°, the base stays within 3 cm of where it stood (issue 17, target 1). The stop at 6.28 s comes
+// inside a cycle but moves the footprint at its end by less than twice the margin (a turn of
+// 0.23 rad at 0.1 m), so it applies at once.
 TEST(CommandWalk, TurnsInPlaceByTheCommandsIntegral) {
-  const double rate = 0.25;
-  for (ControlMode control : {ControlMode::Servo, ControlMode::Torque})
-    for (const double stop : {std::numbers::pi / 2 / rate, 6.0}) {
-      SCOPED_TRACE(std::string(toString(control)) + " stop at " + std::to_string(stop));
-      CommandWalk w;
-      w.control = control;
-      w.commands = {{0.0, {0.0, 0.0, rate}}, {stop, {}}};
-      w.duration = stop + 3 * w.period;
-      const WalkMetrics m = runCommandWalk(w);
-      EXPECT_FALSE(m.fell) << m.end;
-      const double applied = std::ceil(stop / w.period - 1e-9) * w.period;
-      EXPECT_NEAR(m.turned, rate * applied, 5 * kDeg);
-      EXPECT_LT(m.base_drift, 0.03);
-      EXPECT_EQ(m.clamped_commands, 0);
-      EXPECT_EQ(m.deferred_commands, applied > stop ? 1 : 0);
-    }
+  const double rate = 0.25, angle = std::numbers::pi / 2;
+  for (ControlMode control : {ControlMode::Servo, ControlMode::Torque}) {
+    SCOPED_TRACE(toString(control));
+    CommandWalk w;
+    w.control = control;
+    w.commands = {{0.0, {0.0, 0.0, rate}}, {angle / rate, {}}};
+    w.duration = angle / rate + 3 * w.period;
+    const WalkMetrics m = runCommandWalk(w);
+    EXPECT_FALSE(m.fell) << m.end;
+    EXPECT_NEAR(m.turned, angle, 5 * kDeg);
+    EXPECT_LT(m.base_drift, 0.03);
+    EXPECT_EQ(m.clamped_commands, 0);
+    EXPECT_EQ(m.deferred_commands, 0);
+  }
 }
 
 // A quarter of the circle of target 2 (vx 0.05 m/s, 0.25 rad/s: radius 0.2 m): the mean

@@ -185,14 +185,16 @@ class Gait {
   // Before the walk's start (no update yet) it applies at once, without a blend. Non-finite
   // components are ignored; a command beyond settings.max_step per cycle is scaled down to it.
   // Both are counted in degradation(). Takes effect on footholds from the next re-plan, except
-  // while a cycle is under way (a step of it has lifted off and another has not): then it waits
-  // for that cycle's end (commandDeferredUntil(); counted in degradation()). The cycle's landed
-  // steps were placed for the command they were planned with (the first leg of a crawl a whole
-  // stride ahead), and re-planning only its other steps leaves that foot out of place: at the
-  // 6 s pace a stop, a slow-down, a reversal or a side step right after the hind foot's step
-  // fell within 4.5 s, and at the 1.2 s pace a stop or a reversal fell (a check of the re-planned
-  // support regions' room did not tell those walks from the ones that stood). A later command
-  // replaces a waiting one. The cost: a change takes effect up to one cycle late.
+  // while a cycle is under way (a step of it has lifted off and another has not) if it moves
+  // the footprint at the cycle's end by more than twice the stability margin: then it waits for
+  // that cycle's end (commandDeferredUntil(); counted in degradation()). The cycle's landed steps
+  // were placed for the command they were planned with (the first leg of a crawl a whole stride
+  // ahead), and re-planning only its other steps leaves that foot out of place by that shift:
+  // at the 6 s pace a stop, a slow-down, a reversal or a side step right after the hind foot's
+  // step fell within 4.5-6.5 s, at the 1.2 s pace a stop or a reversal did (a check of the
+  // re-planned support regions' room did not tell those walks from the ones that stood). Smaller
+  // changes (a goal law's, the end of a slow turn) apply at once. A later command replaces a
+  // waiting one.
   void setCommand(const VelocityCommand& command);
   // When a command waiting for its cycle's end applies (s); NaN: none waits.
   double commandDeferredUntil() const { return command_waiting_ ? command_waiting_until_ : std::numeric_limits<double>::quiet_NaN(); }
@@ -281,6 +283,8 @@ class Gait {
   double anchorTime(const PlannedStep& s) const;
   // Sets the (already clamped) command as the filter's target and asks for a re-plan.
   void applyCommand(const VelocityCommand& u);
+  // How far the command u would move the footprint at `time` (m), against the command applied.
+  double footprintShiftAt(double time, const VelocityCommand& u);
   // The end of the cycle under way (a step of it has lifted off, another has not); NaN: none.
   double cycleUnderWayEnd() const;
   // Throws (construction only): plans the walk ahead from the default command with ideal tracking.

@@ -272,7 +272,7 @@ void Gait::setCommand(const VelocityCommand& command) {
     const VelocityCommand& now = frame_.filter().target();
     if (!command_waiting_ && u.vx == now.vx && u.vy == now.vy && u.wz == now.wz) return;  // no change
     const double until = cycleUnderWayEnd();
-    if (!std::isnan(until)) {
+    if (!std::isnan(until) && footprintShiftAt(until, u) > 2.0 * settings_.stability_margin) {
       if (!command_waiting_) ++degradation_.deferred_commands;
       command_waiting_ = true;
       waiting_command_ = u;
@@ -292,6 +292,17 @@ void Gait::applyCommand(const VelocityCommand& u) {
   // open-ended walk, starts a cycle).
   if (u.vx != before.vx || u.vy != before.vy || u.wz != before.wz || !started_)
     next_event_ = -std::numeric_limits<double>::infinity();
+}
+
+double Gait::footprintShiftAt(double time, const VelocityCommand& u) {
+  const VelocityCommand applied = frame_.filter().target();
+  const PlanarPose before = frame_.predict(time);
+  frame_.filter().setTarget(u);
+  const PlanarPose after = frame_.predict(time);
+  frame_.filter().setTarget(applied);
+  double shift = 0.0;
+  for (const Eigen::Vector2d& r : footprint_) shift = std::max(shift, (after.toWorld(r) - before.toWorld(r)).norm());
+  return shift;
 }
 
 double Gait::cycleUnderWayEnd() const {
