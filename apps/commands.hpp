@@ -29,7 +29,4 @@ void addTerrainCommand(CLI::App& app);
 void addDescribeCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 
-// Renders a walk with `settings` offscreen into an MP4 (and a still PNG beside it).
-void renderVideo(const RobotDescription& robot, const sim::WalkSettings& settings, const std::string& path);
-
 }  // namespace legik::cli

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "legik/error.hpp"
@@ -17,21 +16,6 @@
 namespace legik::cli {
 
 namespace {
-
-nlohmann::json toJson(const sim::RobustnessReport& r) {
-  nlohmann::json pushes = nlohmann::json::array();
-  for (const sim::PushResult& p : r.pushes)
-    pushes.push_back({{"direction_deg", p.direction_deg},
-                      {"phase", sim::toString(p.phase)},
-                      {"push_time_s", p.push_time},
-                      {"largest_survived_N", p.largest_survived},
-                      {"smallest_failed_N", std::isfinite(p.smallest_failed) ? nlohmann::json(p.smallest_failed) : nlohmann::json(nullptr)}});
-  return {{"controller", r.controller},
-          {"pushes", pushes},
-          {"min_survived_N", r.min_survived},
-          {"lowest_friction", std::isfinite(r.lowest_friction) ? nlohmann::json(r.lowest_friction) : nlohmann::json(nullptr)},
-          {"walks", r.walks}};
-}
 
 void printReport(std::ostream& out, const sim::RobustnessReport& r, double duration) {
   char line[160];
@@ -84,18 +68,14 @@ void addRobustnessCommand(CLI::App& app) {
     std::vector<BalanceMethod> methods;
     for (const std::string& c : *controllers) methods.push_back(parseMethod(c));
     std::filesystem::create_directories(o->out);
-    nlohmann::json all = nlohmann::json::array();
+    std::vector<sim::RobustnessReport> reports;
     for (BalanceMethod method : methods) {
-      WalkOptions options = *o;
-      options.cycles = study->cycles;
-      const sim::WalkSettings settings = makeSettings(robot, options, method);
-      const sim::RobustnessReport report = sim::measureRobustness(robot, settings, *study);
-      printReport(std::cout, report, study->push_duration);
+      reports.push_back(sim::measureRobustness(robot, *o, method, *study));
+      printReport(std::cout, reports.back(), study->push_duration);
       std::cout.flush();
-      all.push_back(toJson(report));
     }
     const std::string path = o->out + "/robustness.json";
-    std::ofstream(path) << all.dump(2) << "\n";
+    std::ofstream(path) << sim::robustnessJson(reports) << "\n";
     if (o->figures) plotFigures(o->out, "plot_robustness.py");
     std::cout << "wrote " << path << "\n";
   });

@@ -1,11 +1,13 @@
 // `legik walk`: one walk (default: LittleDog, method 3, λ = 0.05), its results table, CSV,
 // JSON summary and figures; optionally a video.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "legik/error.hpp"
 #include "legik/sim/walk_output.hpp"
+#include "legik/sim/walk_video.hpp"
 #include "walk_options.hpp"
 
 namespace legik::cli {
@@ -29,7 +31,11 @@ void addWalkCommand(CLI::App& app) {
     const sim::WalkMetrics m = runAndSave(robot, settings, *o, toString(method));
     sim::writeSummaryJson(o->out + "/summary.json", {m});
     sim::printTable(std::cout, {m});
-    if (!video->empty()) renderVideo(robot, settings, *video);
+    if (!video->empty()) {
+      const sim::VideoReport r = sim::renderWalkVideo(robot, settings, *video);
+      std::cout << "wrote " << *video << " (" << r.frames << " frames, " << std::lround(r.video_seconds * 1000) / 1000.0
+                << " s) and " << r.still << " in " << std::lround(r.wall_time * 10) / 10.0 << " s [" << r.backend << "]\n";
+    }
     if (o->figures) plotFigures(o->out);
     if (o->figures && !o->terrain.empty()) plotFigures(o->out, "plot_terrain.py");
     std::cout << "wrote " << o->out << "/" << toString(method) << ".csv, " << o->out << "/summary.json\n";

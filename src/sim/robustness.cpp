@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <utility>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "legik/error.hpp"
@@ -134,6 +135,32 @@ RobustnessReport measureRobustness(const RobotDescription& robot, const WalkSett
   }
   report.walks = walks;
   return report;
+}
+
+RobustnessReport measureRobustness(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method,
+                                   const RobustnessSettings& study) {
+  WalkOptions options = o;
+  options.cycles = study.cycles;
+  return measureRobustness(robot, makeSettings(robot, options, method), study);
+}
+
+std::string robustnessJson(const std::vector<RobustnessReport>& reports) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const RobustnessReport& r : reports) {
+    nlohmann::json pushes = nlohmann::json::array();
+    for (const PushResult& p : r.pushes)
+      pushes.push_back({{"direction_deg", p.direction_deg},
+                        {"phase", toString(p.phase)},
+                        {"push_time_s", p.push_time},
+                        {"largest_survived_N", p.largest_survived},
+                        {"smallest_failed_N", std::isfinite(p.smallest_failed) ? nlohmann::json(p.smallest_failed) : nlohmann::json(nullptr)}});
+    all.push_back({{"controller", r.controller},
+                   {"pushes", pushes},
+                   {"min_survived_N", r.min_survived},
+                   {"lowest_friction", std::isfinite(r.lowest_friction) ? nlohmann::json(r.lowest_friction) : nlohmann::json(nullptr)},
+                   {"walks", r.walks}});
+  }
+  return all.dump(2);
 }
 
 }  // namespace legik::sim

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "legik/sim/walk_options.hpp"
 #include "legik/sim/walk_simulation.hpp"
 
 namespace legik::sim {
@@ -57,5 +58,14 @@ bool walksWithoutFalling(const RobotDescription& robot, const WalkSettings& sett
 // The whole study for one controller (settings.controller), trials spread over threads.
 RobustnessReport measureRobustness(const RobotDescription& robot, const WalkSettings& settings,
                                    const RobustnessSettings& study);
+
+// The same for a program's options (`legik robustness`, legik.robustness): the walk of `o` for
+// `method`, study.cycles long.
+RobustnessReport measureRobustness(const RobotDescription& robot, const WalkOptions& o, BalanceMethod method,
+                                   const RobustnessSettings& study);
+
+// robustness.json's text: an array with one object per report (controller, pushes, min_survived_N,
+// lowest_friction, walks).
+std::string robustnessJson(const std::vector<RobustnessReport>& reports);
 
 }  // namespace legik::sim

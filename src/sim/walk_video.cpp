@@ -1,5 +1,5 @@
-// `legik walk --video`: the walk rendered offscreen at 30 fps, 1280×720, by a camera tracking the
-// base, piped as raw RGB into ffmpeg (H.264 MP4), plus a still PNG of a frame mid-walk.
+#include "legik/sim/walk_video.hpp"
+
 #include <signal.h>
 #include <unistd.h>
 
@@ -7,15 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
 
-#include "commands.hpp"
 #include "legik/sim/offscreen_renderer.hpp"
+#include "legik/sim/walk_simulation.hpp"
 
-namespace legik::cli {
+namespace legik::sim {
 
 namespace {
 
@@ -81,7 +80,7 @@ class FfmpegPipe {
 
 }  // namespace
 
-void renderVideo(const RobotDescription& robot, const sim::WalkSettings& settings, const std::string& path) {
+VideoReport renderWalkVideo(const RobotDescription& robot, const WalkSettings& settings, const std::string& path) {
   namespace fs = std::filesystem;
   if (!onPath("ffmpeg")) throw std::runtime_error("video: ffmpeg not found on PATH (install ffmpeg)");
   const fs::path video(path);
@@ -91,11 +90,11 @@ void renderVideo(const RobotDescription& robot, const sim::WalkSettings& setting
   if (ec) throw std::runtime_error("video: cannot create " + video.parent_path().string() + ": " + ec.message());
 
   const auto start = std::chrono::steady_clock::now();
-  sim::WalkSimulation walk(robot, settings);
+  WalkSimulation walk(robot, settings);
   walk.settle();
   mjModel* m = walk.mujoco().mjModelPtr();
   mjData* d = walk.mujoco().mjDataPtr();
-  sim::OffscreenRenderer renderer(m, kWidth, kHeight);
+  OffscreenRenderer renderer(m, kWidth, kHeight);
 
   mjvCamera camera;
   mjv_defaultCamera(&camera);
@@ -145,10 +144,13 @@ void renderVideo(const RobotDescription& robot, const sim::WalkSettings& setting
   }
   encoder.close();
 
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "wrote " << video.string() << " (" << frames << " frames, " << std::lround(frames * 1000.0 / kFps) / 1000.0
-            << " s) and " << still.string() << " in " << std::lround(seconds * 10) / 10.0 << " s ["
-            << renderer.backend() << "]\n";
+  VideoReport report;
+  report.frames = frames;
+  report.video_seconds = frames / static_cast<double>(kFps);
+  report.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.still = still.string();
+  report.backend = renderer.backend();
+  return report;
 }
 
-}  // namespace legik::cli
+}  // namespace legik::sim
