@@ -139,4 +139,18 @@ DescribedRobot describeRobot(UrdfFile file, const std::string& urdf_path);
 // Throws ModelError naming the URDF if that relative path is not valid UTF-8.
 std::string descriptionJson(const DescribedRobot& robot, const std::string& description_path);
 
+// The report `legik describe` prints: the base, each leg (joints, foot, hip, knee), the chains
+// that are not legs, the stance, the servo gains, the torque limits and the gait, with the rule
+// behind each, and what could not be inferred. Lines end in '\n'.
+std::string describeReport(const DescribedRobot& robot);
+
+// `legik describe --out`: writes descriptionJson(robot, path) to `path` (creating its folder),
+// then reads the file back as a walk will (RobotDescription::load, its stance and torque
+// limits) and returns that. InvalidArgument if the robot has fewer than three legs (naming
+// `urdf_path`), if `path` exists and not `force`, or if it cannot be written.
+RobotDescription writeDescription(const DescribedRobot& robot, const std::string& urdf_path, const std::string& path,
+                                  bool force);
+// The command's default --out: the URDF's name with .robot.json, in the current folder.
+std::string defaultDescriptionPath(const std::string& urdf_path);
+
 }  // namespace legik::urdf
