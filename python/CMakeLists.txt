@@ -4,7 +4,8 @@
 file(GLOB LEGIK_PYTHON_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 if(NOT LEGIK_BUILD_SIM)
   list(REMOVE_ITEM LEGIK_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/sim_bindings.cpp
-                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_fields.cpp)
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_fields.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_arguments.cpp)
 endif()
 # NO_EXTRAS: no link-time optimization (it only slows the link of glue code) and no stripping.
 pybind11_add_module(legik_python MODULE NO_EXTRAS ${LEGIK_PYTHON_SOURCES})
@@ -30,6 +31,10 @@ if(NOT _legik_site_rc EQUAL 0 OR _legik_site STREQUAL "")
 endif()
 set(LEGIK_PYTHON_INSTALL_DIR ${_legik_site} CACHE STRING "Install directory of the legik Python package, relative to the prefix")
 install(TARGETS legik_python LIBRARY DESTINATION ${LEGIK_PYTHON_INSTALL_DIR}/legik)
+# legik.data_directory(): robots/ and scripts/ relative to the installed package, else the source tree.
+file(RELATIVE_PATH _legik_data_from_package /${LEGIK_PYTHON_INSTALL_DIR}/legik /${LEGIK_INSTALL_DATA_DIR})
+target_compile_definitions(legik_python PRIVATE LEGIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                LEGIK_DATA_DIR_FROM_PACKAGE="${_legik_data_from_package}")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/legik/__init__.py DESTINATION ${LEGIK_PYTHON_INSTALL_DIR}/legik)
 
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy" RESULT_VARIABLE _legik_numpy OUTPUT_QUIET ERROR_QUIET)

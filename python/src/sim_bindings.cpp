@@ -1,4 +1,5 @@
-// The MuJoCo walk (legik/sim/): legik.walk(robot, controller, cycles, **settings) -> metrics dict.
+// The MuJoCo walk (legik/sim/): legik.walk(robot, controller, cycles, **options) -> metrics dict, with
+// the options of `legik walk` (walk_arguments.hpp).
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -10,129 +11,55 @@
 #include "legik/sim/walk_simulation.hpp"
 #include "legik/terrain/boards.hpp"
 #include "legik/urdf/terrain_file.hpp"
+#include "legik/sim/walk_options.hpp"
+#include "legik/sim/walk_output.hpp"
+#include "legik/sim/walk_video.hpp"
+#include "walk_arguments.hpp"
 #include "walk_fields.hpp"
 
 namespace legik::python {
 
 namespace {
 
-// The CLI's controller names (legik walk --controller), or a BalanceMethod.
-BalanceMethod controllerMethod(const py::handle& controller) {
-  if (py::isinstance<BalanceMethod>(controller)) return controller.cast<BalanceMethod>();
-  const std::string name = py::str(controller);
-  if (name == "method1" || name == "1") return BalanceMethod::Method1;
-  if (name == "method2" || name == "2") return BalanceMethod::Method2;
-  if (name == "method3" || name == "3") return BalanceMethod::Method3;
-  if (name == "adaptive" || name == "adaptive_method3") return BalanceMethod::AdaptiveMethod3;
-  throw InvalidArgument("unknown controller '" + name + "' (choose method1, method2, method3 or adaptive)");
+std::vector<std::vector<double>> commandRows(const CommandTimeline& timeline) {
+  std::vector<std::vector<double>> rows;
+  for (const TimedCommand& c : timeline.entries()) rows.push_back({c.time, c.command.vx, c.command.vy, c.command.wz});
+  return rows;
 }
 
-std::string knownSettings() {
-  std::string names = "commands, goal, control";
-  for (const SettingField& f : settingFields()) names += ", " + f.name;
-  return names;
-}
-
-// The terrain argument: a board's name or a *.terrain.json path (as `legik walk --terrain`), a
-// Board, or a HeightMap (crossed to its crossingLength).
-Board terrainBoard(const py::handle& terrain, unsigned seed) {
-  if (py::isinstance<Board>(terrain)) return terrain.cast<Board>();
-  if (py::isinstance<HeightMap>(terrain)) {
-    Board b;
-    b.name = "map";
-    b.map = terrain.cast<HeightMap>();
-    b.length = crossingLength(b.map);
-    return b;
-  }
-  const py::object fspath = py::module_::import("os").attr("fspath");
-  if (py::isinstance<py::str>(terrain) || py::hasattr(terrain, "__fspath__"))
-    return loadBoard(fspath(terrain).cast<std::string>(), seed);
-  throw py::type_error("walk: terrain must be a board name, a .terrain.json path, a Board or a HeightMap, not " +
-                       std::string(py::str(py::type::handle_of(terrain))));
-}
-
-// commands=[(t, vx, vy, wz), ...] → the walk's command timeline (as `legik walk --command`).
-CommandTimeline commandTimeline(const py::handle& commands) {
-  std::vector<TimedCommand> entries;
-  for (const py::handle& c : commands) {
-    const std::vector<double> v = c.cast<std::vector<double>>();
-    if (v.size() != 4) throw InvalidArgument("walk: each command is (t, vx, vy, wz), got " + std::to_string(v.size()) + " numbers");
-    entries.push_back({v[0], {v[1], v[2], v[3]}});
-  }
-  return CommandTimeline(std::move(entries));
-}
-
-// goal=(x, y, yaw) or a list of them (a path).
-std::vector<PlanarPose> goalPath(const py::handle& goal) {
-  std::vector<PlanarPose> out;
-  const auto pose = [](const py::handle& p) {
-    const std::vector<double> v = p.cast<std::vector<double>>();
-    if (v.size() != 3) throw InvalidArgument("walk: a goal pose is (x, y, yaw), got " + std::to_string(v.size()) + " numbers");
-    return PlanarPose{{v[0], v[1]}, v[2]};
-  };
-  const py::sequence seq = goal.cast<py::sequence>();
-  if (seq.size() > 0 && py::isinstance<py::sequence>(seq[0])) {
-    for (const py::handle& p : seq) out.push_back(pose(p));
-  } else {
-    out.push_back(pose(goal));
-  }
-  return out;
-}
-
-// `cycles` None: 1 on the flat floor, the cycles that cross a terrain (as the CLI).
-sim::WalkSettings makeSettings(const RobotDescription& robot, const py::handle& controller, const py::object& cycles,
-                               const py::object& terrain, unsigned seed, const py::kwargs& overrides) {
-  sim::WalkSettings s = sim::WalkSettings::forRobot(robot);
-  s.controller.method = controllerMethod(controller);
-  if (!cycles.is_none()) {
-    const int n = cycles.cast<int>();
-    if (n < 1) throw InvalidArgument("cycles must be at least 1, got " + std::to_string(n));
-  }
-  for (auto [key, value] : overrides) {
-    std::string name = py::str(key);
-    if (name == "lambda_") name = "lambda";  // the attribute spelling (lambda is a Python keyword)
-    if (name == "commands") {
-      s.commands = commandTimeline(value);
-      continue;
-    }
-    if (name == "goal") {
-      s.goal = goalPath(value);
-      continue;
-    }
-    if (name == "control") {
-      s.control = sim::parseControlMode(py::str(value));
-      continue;
-    }
-    bool found = false;
-    for (const SettingField& f : settingFields())
-      if (f.name == name) {
-        f.set(s, value);
-        found = true;
-      }
-    if (!found) throw InvalidArgument("walk: unknown setting '" + name + "' (known: " + knownSettings() + ")");
-  }
-  s.gait.cycles = cycles.is_none() ? 1 : cycles.cast<int>();
-  if (!terrain.is_none()) {
-    const Board board = terrainBoard(terrain, seed);
-    s.terrain = std::make_shared<const HeightMap>(board.map);
-    if (cycles.is_none()) s.gait.cycles = crossingCycles(board, s.gait.stride);
-    // As `legik walk --seed`: one seed for the rocks and the bumps, unless given apart.
-    if (!overrides.contains("map_error_seed")) s.map_error_seed = seed;
-    // A terrain file's friction is the ground's, unless floor_friction is given.
-    if (board.friction >= 0 && !overrides.contains("floor_friction")) s.floor_friction = board.friction;
-  }
-  s.validate();
-  return s;
-}
-
-py::dict settingsDict(const sim::WalkSettings& s) {
+// The settings a walk uses, by the keywords that set them (walk options and WalkSettings fields),
+// plus the program-level options of `args` (robot, out, figures, physics_floor, video).
+py::dict settingsDict(const RobotDescription& robot, const sim::WalkSettings& s, const WalkArguments& args) {
   py::dict d;
+  d["robot"] = robot.name;
   d["controller"] = toString(s.controller.method);
   d["cycles"] = s.gait.cycles;
   d["control"] = sim::toString(s.control);
   d["terrain"] = s.terrain ? py::cast(*s.terrain) : py::none();
   for (const SettingField& f : settingFields()) d[f.name.c_str()] = f.get(s);
+  d["commands"] = commandRows(s.commands);
+  std::vector<std::vector<double>> goal, pushes;
+  for (const PlanarPose& g : s.goal) goal.push_back({g.position.x(), g.position.y(), g.yaw});
+  for (const sim::Push& p : s.pushes) pushes.push_back({p.start, p.force.x(), p.force.y(), p.duration});
+  d["goal"] = goal;
+  d["pushes"] = pushes;
+  d["footholds"] = s.gait.footsteps.anchor == FootholdAnchor::CycleEnd ? "cycle_end" : "mid_stance";
+  d["step_feedback"] = s.gait.footsteps.velocity_feedback;
+  d["method2_swing"] = s.controller.method2_swing == SwingInverse::FloatingBase ? "floating_base" : "joint_columns";
+  d["posture"] = s.controller.posture_tracking == PostureTracking::Compensated ? "compensated" : "literal";
+  d["out"] = args.options.out.empty() ? py::none() : py::cast(args.options.out);
+  d["figures"] = args.options.figures;
+  d["physics_floor"] = args.options.physics_floor;
+  d["video"] = args.video.empty() ? py::none() : py::cast(args.video);
   return d;
+}
+
+WalkArguments walkArguments(const py::object& controller, const py::object& cycles, const py::kwargs& kwargs) {
+  WalkArguments args = pythonDefaults();
+  setArgument(args, "controller", controller, true, true);
+  setArgument(args, "cycles", cycles, true, true);
+  setArguments(args, kwargs, true, true);
+  return args;
 }
 
 // Every step the walk landed (for plots): its index, cycle, leg, times, target, the footprint's
@@ -165,20 +92,45 @@ py::dict footholds(const Gait& gait) {
   return d;
 }
 
-py::dict walk(const RobotDescription& robot, const py::object& controller, const py::object& cycles,
-              const py::object& terrain, unsigned seed, bool physics_floor, const py::kwargs& overrides) {
-  const sim::WalkSettings settings = makeSettings(robot, controller, cycles, terrain, seed, overrides);
+// Runs scripts/<script> on `out` with this interpreter, as the command line's figures; a warning
+// (not an error) without matplotlib or the script, as there.
+void plotFigures(const std::string& out, const std::string& script_name) {
+  const py::module_ warnings = py::module_::import("warnings");
+  const std::string script = dataDirectory() + "/scripts/" + script_name;
+  const py::module_ subprocess = py::module_::import("subprocess");
+  const py::object python = py::module_::import("sys").attr("executable");
+  if (!py::module_::import("os.path").attr("exists")(script).cast<bool>() ||
+      subprocess.attr("run")(py::make_tuple(python, "-c", "import matplotlib"), py::arg("capture_output") = true)
+              .attr("returncode")
+              .cast<int>() != 0) {
+    warnings.attr("warn")("legik: figures skipped (needs matplotlib for " + python.cast<std::string>() + " and " + script + ")");
+    return;
+  }
+  const py::object done = subprocess.attr("run")(py::make_tuple(python, script, out));
+  if (done.attr("returncode").cast<int>() != 0) warnings.attr("warn")("legik: plotting failed: " + script + " " + out);
+}
+
+py::dict walk(const py::object& robot_arg, const py::object& controller, const py::object& cycles, const py::kwargs& kwargs) {
+  const RobotDescription robot = robotArgument(robot_arg);
+  const WalkArguments args = walkArguments(controller, cycles, kwargs);
+  const sim::WalkSettings settings = settingsOf(robot, args);
+  const std::string name = toString(settings.controller.method);
   std::unique_ptr<sim::WalkSimulation> simulation;
   sim::WalkMetrics metrics;
   {
     // The walk touches no Python object: other Python threads run meanwhile.
     py::gil_scoped_release release;
-    simulation = std::make_unique<sim::WalkSimulation>(robot, settings);
-    metrics = simulation->run();
-    if (physics_floor) {
-      metrics.physics_floor_time = simulation->replayTorques();
-      metrics.floor_ratio = metrics.wall_time / metrics.physics_floor_time;
-    }
+    metrics = sim::runWalk(robot, settings, args.options, name, &simulation);
+    if (!args.options.out.empty()) sim::writeSummaryJson(args.options.out + "/summary.json", {metrics});
+  }
+  if (!args.video.empty()) {
+    py::gil_scoped_release release;
+    sim::renderWalkVideo(robot, settings, args.video);
+  }
+  if (args.options.figures) {
+    if (args.options.out.empty()) throw InvalidArgument("walk: figures=True needs out= (the folder the figures go to)");
+    plotFigures(args.options.out, "plot_walk.py");
+    if (settings.terrain) plotFigures(args.options.out, "plot_terrain.py");
   }
   py::dict out;
   for (const MetricField& f : metricFields()) out[f.name.c_str()] = f.get(metrics);
@@ -188,7 +140,7 @@ py::dict walk(const RobotDescription& robot, const py::object& controller, const
   std::vector<std::string> joints;
   for (int j = 0; j < simulation->model().jointCount(); ++j) joints.push_back(simulation->model().jointName(j));
   out["joint_names"] = joints;
-  out["settings"] = settingsDict(settings);
+  out["settings"] = settingsDict(robot, settings, args);
   out["footholds"] = footholds(simulation->gait());
   return out;
 }
@@ -197,22 +149,30 @@ py::dict walk(const RobotDescription& robot, const py::object& controller, const
 
 void bindSim(py::module_& m) {
   m.def("walk", &walk, py::arg("robot"), py::arg("controller") = "method3", py::arg("cycles") = py::none(),
-        py::kw_only(), py::arg("terrain") = py::none(), py::arg("seed") = 1, py::arg("physics_floor") = false,
-        "Walk the robot's crawl gait in MuJoCo (as `legik walk`) and return a dict: the WalkMetrics fields, "
-        "'log' (the time series as numpy arrays, first axis the 500 Hz tick), 'joint_names' and 'settings'. "
-        "controller: method1 | method2 | method3 | adaptive (or a BalanceMethod). Keyword settings override the "
-        "robot's defaults (see walk_settings(robot)); physics_floor=True also times MuJoCo replaying the torques "
-        "alone. terrain: a board name (board_names()), a .terrain.json path, a Board or a HeightMap, as `legik "
-        "walk --terrain` (seed: the rocks' and map_error's); cycles None: 1, or the cycles that cross the terrain. "
-        "A terrain walk's dict also has 'footholds'. Releases the GIL while it runs.");
+        "Walk the robot in MuJoCo as `legik walk` does and return a dict: the WalkMetrics fields (summary.json's), "
+        "'log' (the time series as numpy arrays, first axis the 500 Hz tick), 'joint_names', 'settings' and "
+        "'footholds'. robot: a RobotDescription or a *.robot.json path. controller: method1 | method2 | method3 | "
+        "adaptive (or a BalanceMethod). Every option of `legik walk` is a keyword of the same name with underscores "
+        "(walk_option_names(): control='torque', push=(t, fx, fy, duration), command=[(t, vx, vy, wz), ...], "
+        "goal=(x, y, yaw), path=..., terrain=..., out=..., video=..., ...); the WalkSettings fields the command line "
+        "does not reach are keywords too (walk_settings(robot) lists them). Python's defaults: cycles None (1 on the "
+        "flat floor, the cycles that cross a terrain), out None (no files), figures and physics_floor False. "
+        "Releases the GIL while it runs.");
   m.def("walk_settings",
-        [](const RobotDescription& robot, const py::object& controller, const py::object& cycles,
-           const py::object& terrain, unsigned seed, const py::kwargs& overrides) {
-          return settingsDict(makeSettings(robot, controller, cycles, terrain, seed, overrides));
+        [](const py::object& robot_arg, const py::object& controller, const py::object& cycles, const py::kwargs& kwargs) {
+          const RobotDescription robot = robotArgument(robot_arg);
+          const WalkArguments args = walkArguments(controller, cycles, kwargs);
+          return settingsDict(robot, settingsOf(robot, args), args);
         },
-        py::arg("robot"), py::arg("controller") = "method3", py::arg("cycles") = py::none(), py::kw_only(),
-        py::arg("terrain") = py::none(), py::arg("seed") = 1,
-        "the settings walk() would use, as a dict of its keyword names");
+        py::arg("robot"), py::arg("controller") = "method3", py::arg("cycles") = py::none(),
+        "the settings walk() would use with these arguments, as a dict of its keyword names (nothing is walked)");
+  m.def("walk_option_names", [] { return walkOptionNames(true); },
+        "the keywords of walk() that are `legik walk` options, in its --help order (--load-ramp is load_ramp, "
+        "--no-figures is figures=False)");
+  m.def("data_directory", &dataDirectory, "the folder holding robots/ and scripts/ (an installation's share/legik, "
+                                          "else the source tree)");
+  m.def("default_robot_path", [] { return dataDirectory() + "/robots/littledog/littledog.robot.json"; },
+        "LittleDog's description, the command line's default --robot");
   m.def("standing_height", &sim::standingHeight, py::arg("model"), py::arg("robot"), py::arg("joints"),
         "base height at which the lowest foot sphere touches the floor, base level, joints at `joints`");
   m.def("generate_mjcf",

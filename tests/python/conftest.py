@@ -11,6 +11,35 @@ import legik
 SOURCE_DIR = os.environ.get("LEGIK_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 LITTLEDOG = os.path.join(SOURCE_DIR, "robots", "littledog", "littledog.robot.json")
 
+# summary.json key -> metrics dict key (the WalkMetrics field). Timings differ run to run.
+SUMMARY_KEYS = {
+    "controller": "controller", "lambda": "lambda", "duration_s": "duration", "distance_m": "distance",
+    "planned_distance_m": "planned_distance", "fell": "fell", "cog_xy_rms_m": "cog_rms", "cog_xy_max_m": "cog_max",
+    "min_stability_margin_m": "min_stability_margin", "lf_swing_z_rms_m": "lf_swing_z_rms",
+    "lf_swing_z_max_m": "lf_swing_z_max", "switch_knee_jumps_rad_s": "switch_jumps",
+    "switch_knee_jump_max_rad_s": "switch_jump_max", "median_knee_change_rad_s": "median_knee_change",
+    "switch_jump_ratio": "switch_jump_ratio", "mean_E_fro": "mean_E", "max_E_fro": "max_E",
+    "peak_joint_qdot_rad_s": "peak_joint_qdot", "saturated_tick_share": "saturated_share",
+    "max_constraint_residual": "max_constraint_residual", "control": "control",
+    "switch_torque_jump_max_nm": "switch_torque_jump_max", "median_torque_change_nm": "median_torque_change",
+    "switch_force_jump_max_n": "switch_force_jump_max", "peak_torque_nm": "peak_torque",
+    "infeasible_force_share": "infeasible_force_share", "stance_slip_max": "stance_slip_max",
+    "stance_contact_lost": "stance_contact_lost", "final_stance_error": "final_stance_error",
+    "final_height_error": "final_height_error", "gait_reduced_margins": "gait_reduced_margins",
+    "gait_rejected_measurements": "gait_rejected_measurements", "gait_smallest_margin_m": "gait_smallest_margin",
+    "min_swing_clearance_m": "min_swing_clearance", "min_planned_swing_clearance_m": "min_planned_swing_clearance",
+    "early_touchdowns": "early_touchdowns",
+    "physics_warnings": "physics_warnings",
+    "end": "end", "legs": "leg_names", "knee_joints": "knee_joints",
+    "gait": "gait", "stance_centre_travel_max": "stance_centre_travel_max", "clamped_commands": "clamped_commands",
+    "smallest_command_scale": "smallest_command_scale", "foothold_fallbacks": "foothold_fallbacks",
+    "command_segments": "command_segments", "final_heading_error_rad": "final_heading_error",
+    "heading_error_rms_rad": "heading_error_rms", "goal_distance_m": "goal_distance",
+    "goal_heading_error_rad": "goal_heading_error", "goal_reached_time_s": "goal_reached_time",
+    "base_drift_m": "base_drift", "turned_rad": "turned",
+}
+TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
+
 
 @pytest.fixture(scope="session")
 def robot():

@@ -82,10 +82,10 @@ def test_walk_settings_on_a_terrain(robot, tmp_path):
     legik.save_terrain(mesa.map, str(path), friction=0.3)
     assert legik.walk_settings(robot, terrain=path)["floor_friction"] == 0.3  # a pathlib.Path too
     assert legik.walk_settings(robot, terrain=path, floor_friction=0.9)["floor_friction"] == 0.9
-    with pytest.raises(legik.InvalidArgument, match="needs a terrain"):
+    with pytest.raises(legik.InvalidArgument, match="map-error needs --terrain"):
         legik.walk_settings(robot, map_error=0.01)
-    with pytest.raises(legik.InvalidArgument, match="map error"):
-        legik.walk_settings(robot, terrain="rocks", map_error=0.5)
+    with pytest.raises(legik.InvalidArgument, match="map-error must be in"):
+        legik.walk_settings(robot, terrain="rocks", map_error=0.5)  # the command line's message
     with pytest.raises(TypeError, match="terrain must be"):
         legik.walk_settings(robot, terrain=3)
 
