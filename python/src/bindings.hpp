@@ -14,6 +14,7 @@ void bindIk(pybind11::module_& m);           // ik_bindings.cpp: pseudo-inverse,
 void bindLocomotion(pybind11::module_& m);   // locomotion_bindings.cpp: gait parameters, quadruped tick
 void bindTerrain(pybind11::module_& m);      // terrain_bindings.cpp: height maps, the built-in boards
 void bindUrdf(pybind11::module_& m);         // urdf_bindings.cpp: URDF models, robot descriptions, terrain files
+void bindDynamics(pybind11::module_& m);     // dynamics_bindings.cpp: RNEA, CRBA, h, g, drifts, momentum
 void bindSim(pybind11::module_& m);          // sim_bindings.cpp: the MuJoCo walk and its options
 
 }  // namespace legik::python

@@ -108,6 +108,21 @@ void bindModelClass(py::module_& m) {
                                for (int b = 0; b < model.bodyCount(); ++b) v[b] = model.body(b).mass;
                                return v;
                              }, "mass of each body [kg] (fixed-joint links merged in)")
+      .def_property_readonly("body_coms_local",
+                             [](const Model& model) {
+                               Eigen::MatrixXd c(model.bodyCount(), 3);
+                               for (int b = 0; b < model.bodyCount(); ++b) c.row(b) = model.body(b).com.transpose();
+                               return c;
+                             }, "(bodies, 3): each body's centre of mass in its own frame [m]")
+      .def_property_readonly("inertias",
+                             [](const Model& model) {
+                               py::array_t<double> I({model.bodyCount(), 3, 3});
+                               auto w = I.mutable_unchecked<3>();
+                               for (int b = 0; b < model.bodyCount(); ++b)
+                                 for (int i = 0; i < 3; ++i)
+                                   for (int j = 0; j < 3; ++j) w(b, i, j) = model.body(b).inertia(i, j);
+                               return I;
+                             }, "(bodies, 3, 3): each body's inertia about its centre of mass, in its own frame [kg m^2]")
       .def_property_readonly("lower_limits", [](const Model& m) { return perJoint(m, [](const Body& b) { return b.lower_limit; }); })
       .def_property_readonly("upper_limits", [](const Model& m) { return perJoint(m, [](const Body& b) { return b.upper_limit; }); })
       .def_property_readonly("velocity_limits", [](const Model& m) { return perJoint(m, [](const Body& b) { return b.velocity_limit; }); })

@@ -12,6 +12,7 @@ PYBIND11_MODULE(_legik, m) {
   pybind11::register_exception<legik::ModelError>(m, "ModelError", PyExc_RuntimeError);
   legik::python::bindModel(m);
   legik::python::bindIk(m);
+  legik::python::bindDynamics(m);
   legik::python::bindLocomotion(m);
   legik::python::bindTerrain(m);
   legik::python::bindUrdf(m);
