@@ -15,6 +15,7 @@ void bindLocomotion(pybind11::module_& m);   // locomotion_bindings.cpp: gait pa
 void bindTerrain(pybind11::module_& m);      // terrain_bindings.cpp: height maps, the built-in boards
 void bindUrdf(pybind11::module_& m);         // urdf_bindings.cpp: URDF models, robot descriptions, terrain files
 void bindDynamics(pybind11::module_& m);     // dynamics_bindings.cpp: RNEA, CRBA, h, g, drifts, momentum
+void bindControl(pybind11::module_& m);      // control_bindings.cpp: contact-consistent torques, the torque controller
 void bindSim(pybind11::module_& m);          // sim_bindings.cpp: the MuJoCo walk and its options
 
 }  // namespace legik::python

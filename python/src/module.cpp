@@ -14,6 +14,7 @@ PYBIND11_MODULE(_legik, m) {
   legik::python::bindIk(m);
   legik::python::bindDynamics(m);
   legik::python::bindLocomotion(m);
+  legik::python::bindControl(m);
   legik::python::bindTerrain(m);
   legik::python::bindUrdf(m);
 #ifdef LEGIK_PYTHON_WITH_SIM
