@@ -16,6 +16,7 @@ void bindTerrain(pybind11::module_& m);      // terrain_bindings.cpp: height map
 void bindUrdf(pybind11::module_& m);         // urdf_bindings.cpp: URDF models, robot descriptions, terrain files
 void bindDynamics(pybind11::module_& m);     // dynamics_bindings.cpp: RNEA, CRBA, h, g, drifts, momentum
 void bindControl(pybind11::module_& m);      // control_bindings.cpp: contact-consistent torques, the torque controller
+void bindDescribe(pybind11::module_& m);     // describe_bindings.cpp: `legik describe`
 void bindSim(pybind11::module_& m);          // sim_bindings.cpp: the MuJoCo walk and its options
 
 }  // namespace legik::python

@@ -17,6 +17,7 @@ PYBIND11_MODULE(_legik, m) {
   legik::python::bindControl(m);
   legik::python::bindTerrain(m);
   legik::python::bindUrdf(m);
+  legik::python::bindDescribe(m);
 #ifdef LEGIK_PYTHON_WITH_SIM
   legik::python::bindSim(m);
   m.attr("has_sim") = true;
