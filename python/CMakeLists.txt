@@ -5,7 +5,8 @@ file(GLOB LEGIK_PYTHON_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 if(NOT LEGIK_BUILD_SIM)
   list(REMOVE_ITEM LEGIK_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/sim_bindings.cpp
                                         ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_fields.cpp
-                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_arguments.cpp)
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_arguments.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/src/study_bindings.cpp)
 endif()
 # NO_EXTRAS: no link-time optimization (it only slows the link of glue code) and no stripping.
 pybind11_add_module(legik_python MODULE NO_EXTRAS ${LEGIK_PYTHON_SOURCES})

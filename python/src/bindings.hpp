@@ -18,5 +18,6 @@ void bindDynamics(pybind11::module_& m);     // dynamics_bindings.cpp: RNEA, CRB
 void bindControl(pybind11::module_& m);      // control_bindings.cpp: contact-consistent torques, the torque controller
 void bindDescribe(pybind11::module_& m);     // describe_bindings.cpp: `legik describe`
 void bindSim(pybind11::module_& m);          // sim_bindings.cpp: the MuJoCo walk and its options
+void bindStudies(pybind11::module_& m);      // study_bindings.cpp: `legik robustness` and `legik sweep`
 
 }  // namespace legik::python

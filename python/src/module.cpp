@@ -20,6 +20,7 @@ PYBIND11_MODULE(_legik, m) {
   legik::python::bindDescribe(m);
 #ifdef LEGIK_PYTHON_WITH_SIM
   legik::python::bindSim(m);
+  legik::python::bindStudies(m);
   m.attr("has_sim") = true;
 #else
   m.attr("has_sim") = false;
