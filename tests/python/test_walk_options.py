@@ -162,10 +162,10 @@ WALKS = [
      dict(controller="method2", gait="custom", gait_phases=[0, 0.5, 0.25, 0.75], gait_swing=0.2, period=2.0, cycles=1,
           method2_swing="joint_columns", posture="literal", lambda_=0.03, stride=0.05, lift=0.02, margin=0.012,
           cog_plan="zmp")),
-    ("a terrain with map error and clearance, a path, the wave gait on the hexapod",
+    ("a terrain with map error and clearance, the wave gait on the hexapod",
      ["--robot", HEXAPOD, "--terrain", "rocks", "--seed", "3", "--map-error", "0.003", "--clearance", "0.015",
-      "--gait", "wave", "--cycles", "1"],
-     dict(robot=HEXAPOD, terrain="rocks", seed=3, map_error=0.003, clearance=0.015, gait="wave", cycles=1)),
+      "--gait", "wave", "--cycles", "1", "--period", "3"],
+     dict(robot=HEXAPOD, terrain="rocks", seed=3, map_error=0.003, clearance=0.015, gait="wave", cycles=1, period=3.0)),
 ]
 
 
