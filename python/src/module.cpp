@@ -12,11 +12,15 @@ PYBIND11_MODULE(_legik, m) {
   pybind11::register_exception<legik::ModelError>(m, "ModelError", PyExc_RuntimeError);
   legik::python::bindModel(m);
   legik::python::bindIk(m);
+  legik::python::bindDynamics(m);
   legik::python::bindLocomotion(m);
+  legik::python::bindControl(m);
   legik::python::bindTerrain(m);
   legik::python::bindUrdf(m);
+  legik::python::bindDescribe(m);
 #ifdef LEGIK_PYTHON_WITH_SIM
   legik::python::bindSim(m);
+  legik::python::bindStudies(m);
   m.attr("has_sim") = true;
 #else
   m.attr("has_sim") = false;
