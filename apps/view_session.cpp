@@ -76,6 +76,7 @@ void ViewSession::startWalk() {
   steps_.step = {steps_.limit.vx / 4, steps_.limit.vy / 4, steps_.limit.wz / 4};
   steered_ = false;
   sent_.clear();
+  steer_pending_ = false;
   ended_ = false;
   budget_ = 0.0;
   last_shove_time_ = -1.0;
@@ -91,6 +92,14 @@ void ViewSession::pressDueKeys() {
   // Gait time stands still while paused: a scripted pause lasts until the script's next key.
   while (next_key_ < view_.keys.size() && (view_.keys[next_key_].time <= walk_->time() || paused_) && !quit_)
     press(view_.keys[next_key_++].action);
+  flushCommand();
+}
+
+void ViewSession::flushCommand() {
+  if (!steer_pending_) return;
+  steer_pending_ = false;
+  walk_->setCommand(steer_);
+  sent_.push_back({walk_->time(), steer_});
 }
 
 void ViewSession::advance(double wall_dt) {
@@ -130,9 +139,11 @@ void ViewSession::press(ViewAction action) {
   ++keys_pressed_;
   if (isCommandAction(action)) {
     if (ended_) return;
-    const VelocityCommand u = stepCommand(walk_->gait().commandTarget(), action, steps_);
-    walk_->setCommand(u);
-    sent_.push_back({walk_->time(), u});
+    // Keys pressed at one instant (a script's, or several in one frame) send one command, their
+    // sum, before the next tick (flushCommand): the walk sees what a timeline of the same
+    // commands would give it (a gait may treat one large change otherwise than several small ones).
+    steer_ = stepCommand(steer_pending_ ? steer_ : walk_->gait().commandTarget(), action, steps_);
+    steer_pending_ = true;
     if (!steered_) walk_->setEndTime(std::numeric_limits<double>::infinity());  // steered: open-ended
     steered_ = true;
     return;

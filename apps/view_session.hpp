@@ -87,7 +87,8 @@ class ViewSession : public ViewInput {
  private:
   void startWalk();
   void shove();
-  void pressDueKeys();
+  void pressDueKeys();  // and flushCommand()
+  void flushCommand();  // sends the command the keys pressed since the last tick set, if any
   void drawPanel(const mjrRect& viewport, const sim::WalkOverlayState& state);
 
   RobotDescription robot_;
@@ -102,6 +103,8 @@ class ViewSession : public ViewInput {
   VelocityCommand initial_command_;
   bool steered_ = false;  // a command key was pressed since the start
   std::vector<SentCommand> sent_;
+  bool steer_pending_ = false;  // keys set steer_ since the last flushCommand()
+  VelocityCommand steer_;
   double speed_ = 1.0, budget_ = 0.0;
   bool paused_ = false, ended_ = false, quit_ = false;
   size_t next_key_ = 0;
