@@ -51,6 +51,16 @@ for method in ("method1", "method3"):
     for c in SCRIPT:
         args += ["--command", c]
     WALKS[f"script10_{method}_servo"] = (args, "script")
+# Changes right after the hind foot's step at the paper's 6 s pace (they fell before a change
+# waited for the end of the cycle under way), and a turn beyond what the static plan balances.
+PAPER_PACE = ["--command", "0:0.013333,0,0"]
+for control in ("servo", "torque"):
+    for method in ("method1", "method3"):
+        WALKS[f"stop_6s_{method}_{control}"] = (["--controller", method, "--control", control] + PAPER_PACE +
+                                                ["--command", "1.5:0,0,0", "--duration", "20"], "change")
+WALKS["sidestep_6s_method3_servo"] = (PAPER_PACE + ["--command", "2:0,0.01,0", "--duration", "20"], "change")
+WALKS["reverse_6s_method3_servo"] = (PAPER_PACE + ["--command", "1.5:-0.01,0,0", "--duration", "20"], "change")
+WALKS["turn_0.15_6s_method3_servo"] = (["--command", "0:0,0,0.15", "--duration", "30"], "clamped")
 for method in ("method1", "method3", "adaptive"):
     WALKS[f"slip_{method}_servo"] = (["--controller", method], "slip")
 for method in ("method1", "method3"):
@@ -103,6 +113,12 @@ def judge(kind, name, s):
                 d <= 0.03 and abs(deg(h)) <= 5 and not fell)
     if kind == "script":
         return ("10 changes, no fall or exception", f"{s['end']}, {len(s['command_segments'])} segments",
+                not fell and s["end"] == "finished")
+    if kind == "change":
+        return ("no fall", f"{s['end']}, {s['deferred_commands']} change(s) waited for the cycle's end",
+                not fell and s["end"] == "finished")
+    if kind == "clamped":
+        return ("no fall; a clamp, reported", f"{s['end']}, scaled to {s['smallest_command_scale']:.3f}",
                 not fell and s["end"] == "finished")
     if kind == "slip":
         slip = s["stance_slip_max"]
