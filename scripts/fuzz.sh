@@ -74,8 +74,12 @@ done
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-# -timeout: an input taking over 10 s is a hang; -rss_limit_mb: a runaway allocation fails.
-limits=(-timeout=10 -rss_limit_mb=2048 -max_len=65536)
+# -timeout: an input taking over LEGIK_FUZZ_TIMEOUT s (default 10) is a hang; -rss_limit_mb: a
+# runaway allocation fails. libFuzzer's clock is the wall's: under `nice -n 19` on a loaded
+# machine a 0.35 s input once took over 10 s (docs/fuzzing.md), so raise it there.
+timeout=${LEGIK_FUZZ_TIMEOUT:-10}
+[[ "$timeout" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz: LEGIK_FUZZ_TIMEOUT must be a whole number of seconds, got '$timeout'" >&2; exit 2; }
+limits=(-timeout="$timeout" -rss_limit_mb=2048 -max_len=65536)
 
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
