@@ -1,5 +1,6 @@
-// `legik robustness`: per controller, the largest push on the base the walk survives (bisection,
-// several horizontal directions and gait phases) and the lowest floor friction it walks on.
+// `legik robustness`: per controller, the largest push the walk survives, as the velocity change of
+// the robot's centre of mass (bisection, several horizontal directions and gait phases), and the
+// lowest floor friction it walks on.
 // Prints a table, writes <out>/robustness.json and a figure.
 #include <algorithm>
 #include <cmath>
@@ -17,9 +18,13 @@ namespace legik::cli {
 
 namespace {
 
-void printReport(std::ostream& out, const sim::RobustnessReport& r, double duration) {
-  char line[160];
-  out << r.controller << ": largest survivable push [N] for " << duration << " s (direction: 0 = forward, 90 = left)\n";
+void printReport(std::ostream& out, const sim::RobustnessReport& r) {
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "%s, %s control: largest velocity change survived, dv [m/s] of the %.2f kg robot's centre of mass "
+                "over %g s (direction: 0 = forward, 90 = left)\n",
+                r.controller.c_str(), r.control.c_str(), r.mass, r.push_duration);
+  out << line;
   std::snprintf(line, sizeof line, "  %-16s", "phase \\ dir");
   out << line;
   std::vector<double> dirs;
@@ -38,13 +43,15 @@ void printReport(std::ostream& out, const sim::RobustnessReport& r, double durat
     out << line;
     for (const sim::PushResult& p : r.pushes)
       if (p.phase == phase) {
-        std::snprintf(line, sizeof line, "%7.1f", p.largest_survived);
+        std::snprintf(line, sizeof line, "%7.3f", p.largest_dv);
         out << line;
       }
     out << "\n";
   }
-  std::snprintf(line, sizeof line, "  smallest over all: %.1f N; lowest floor friction that walks: %.3f (%d walks)\n",
-                r.min_survived, r.lowest_friction, r.walks);
+  std::snprintf(line, sizeof line,
+                "  smallest over all: %.3f m/s (an impulse of %.3f N s, %.1f N for %g s); lowest floor friction that "
+                "walks: %.3f (%d walks)\n",
+                r.min_dv, r.mass * r.min_dv, r.min_force, r.push_duration, r.lowest_friction, r.walks);
   out << line;
 }
 
@@ -57,9 +64,9 @@ void addRobustnessCommand(CLI::App& app) {
   auto study = std::make_shared<sim::RobustnessSettings>();
   addWalkOptions(*cmd, *o, false);
   cmd->add_option("--controllers", *controllers, "Controllers to study")->capture_default_str();
-  cmd->add_option("--push-duration", study->push_duration, "Push duration [s]")->capture_default_str();
-  cmd->add_option("--max-force", study->max_force, "Bisection upper bound [N]")->capture_default_str();
-  cmd->add_option("--iterations", study->force_iterations, "Bisection steps on the force")->capture_default_str();
+  cmd->add_option("--push-duration", study->push_duration, "Push duration d [s]: a push gives the robot's centre of mass dv over d (the force m dv / d on the base)")->capture_default_str();
+  cmd->add_option("--max-dv", study->max_dv, "Bisection upper bound on the velocity change dv [m/s]")->capture_default_str();
+  cmd->add_option("--iterations", study->iterations, "Bisection steps on dv (resolution max-dv / 2^iterations)")->capture_default_str();
   cmd->add_option("--directions", study->directions_deg, "Push directions [deg], 0 = forward, 90 = left")->capture_default_str();
   cmd->add_option("--threads", study->threads, "Parallel walks (0: all cores)")->capture_default_str();
   cmd->callback([o, controllers, study] {
@@ -71,7 +78,7 @@ void addRobustnessCommand(CLI::App& app) {
     std::vector<sim::RobustnessReport> reports;
     for (BalanceMethod method : methods) {
       reports.push_back(sim::measureRobustness(robot, *o, method, *study));
-      printReport(std::cout, reports.back(), study->push_duration);
+      printReport(std::cout, reports.back());
       std::cout.flush();
     }
     const std::string path = o->out + "/robustness.json";

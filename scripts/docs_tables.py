@@ -41,6 +41,7 @@ RUNS = {
     "compare_centre_literal": ["compare", "--contact-point", "centre", "--posture", "literal"] + QUIET,
     "compare_100": ["compare", "--cycles", "100"] + QUIET,
     "robustness": ["robustness", "--controllers", "method1", "method3", "--no-figures"],
+    "robustness_torque": ["robustness", "--controllers", "method1", "method3", "--control", "torque", "--no-figures"],
     "sweep_speed": ["sweep", "--periods", "4", "3", "2.5", "2", "1.5", "1.2", "1.0", "0.9", "0.8", "0.7", "0.6",
                     "--strides", "0.08", "0.09", "0.1", "0.12", "--controllers", "method1", "method2", "method3",
                     "adaptive", "--controls", "servo", "torque", "--no-figures"],
@@ -370,7 +371,7 @@ def render_speed_fastest(out):
 
 
 def render_robustness(out):
-    reports = out["robustness"]
+    reports = out["robustness"] + out["robustness_torque"]
     dirs = []
     for p in reports[0]["pushes"]:
         if p["direction_deg"] not in dirs:
@@ -380,12 +381,16 @@ def render_robustness(out):
         for phase, label in (("mid_swing", "mid-swing"), ("four_leg_stance", "four-leg stance")):
             ps = [p for p in r["pushes"] if p["phase"] == phase]
             if ps:
-                rows.append([f"{pretty(r['controller'])}, {label}"] + [f(p["largest_survived_N"], 1) for p in ps])
-    lines = [f"`{command_text('robustness')}` (0.1 s pushes on the base, bisection to 80/2⁷ = 0.6 N; direction "
-             "0° = forward, 90° = left):", ""]
-    lines += table(["largest push survived, 0.1 s [N]"] + [f"{d:g}°" for d in dirs], rows)
-    lines += [""] + [f"- {pretty(r['controller'])}: smallest over all {f(r['min_survived_N'], 1)} N; lowest floor friction that "
-                     f"still walks {f(r['lowest_friction'], 3)} ({r['walks']} walks)" for r in reports]
+                rows.append([f"{pretty(r['controller'])}, {r['control']}, {label}"] + [f(p["largest_dv_m_s"], 3) for p in ps])
+    r0 = reports[0]
+    lines = [f"`{command_text('robustness')}` and `{command_text('robustness_torque')}` (a push gives the {f(r0['mass_kg'], 2)} kg robot's centre of mass a "
+             f"velocity change Δv over {r0['push_duration_s']:g} s, the force m Δv / d on the base; bisection to "
+             "2/2⁷ = 0.016 m/s; direction 0° = forward, 90° = left):", ""]
+    lines += table(["largest Δv survived [m/s]"] + [f"{d:g}°" for d in dirs], rows)
+    lines += [""] + [f"- {pretty(r['controller'])}, {r['control']}: smallest over all {f(r['min_dv_m_s'], 3)} m/s "
+                     f"({f(r['mass_kg'] * r['min_dv_m_s'], 3)} N·s, {f(r['min_survived_N'], 1)} N for "
+                     f"{r['push_duration_s']:g} s); lowest floor friction that still walks {f(r['lowest_friction'], 3)} "
+                     f"({r['walks']} walks)" for r in reports]
     return lines
 
 
@@ -460,7 +465,7 @@ BLOCKS = [
     Block("speed.torque_sweep", "docs/speed.md", ["sweep_speed"], lambda out: render_speed_points(out, "torque"), False),
     Block("speed.targets", "docs/speed.md", ["sweep_speed"], render_speed_targets, False),
     Block("speed.fastest", "docs/speed.md", ["sweep_speed"], render_speed_fastest, False),
-    Block("robustness.pushes", "docs/robustness.md", ["robustness"], render_robustness, False),
+    Block("robustness.pushes", "docs/robustness.md", ["robustness", "robustness_torque"], render_robustness, False),
     Block("terrain.boards", "docs/terrain.md", [terrain_run(l, m) for l, _ in TERRAIN_WALKS for m in ("method1", "method3")],
           render_terrain, False),
     Block("terrain.speed", "docs/terrain.md",

@@ -25,15 +25,15 @@ void writeText(const std::string& folder, const std::string& file, const std::st
 }
 
 py::object robustness(const py::object& robot_arg, const std::vector<std::string>& controllers, double push_duration,
-                      double max_force, int iterations, const std::vector<double>& directions, int threads,
+                      double max_dv, int iterations, const std::vector<double>& directions, int threads,
                       const py::kwargs& kwargs) {
   const RobotDescription robot = robotArgument(robot_arg);
   WalkArguments args = pythonDefaults();
   setArguments(args, kwargs, false, false);
   sim::RobustnessSettings study;
   study.push_duration = push_duration;
-  study.max_force = max_force;
-  study.force_iterations = iterations;
+  study.max_dv = max_dv;
+  study.iterations = iterations;
   study.directions_deg = directions;
   study.threads = threads;
   study.validate();
@@ -81,11 +81,12 @@ py::object sweep(const py::object& robot_arg, const std::vector<double>& periods
 void bindStudies(py::module_& m) {
   const sim::RobustnessSettings study;
   m.def("robustness", &robustness, py::arg("robot"), py::arg("controllers") = std::vector<std::string>{"method1", "method3"},
-        py::arg("push_duration") = study.push_duration, py::arg("max_force") = study.max_force,
-        py::arg("iterations") = study.force_iterations, py::arg("directions") = study.directions_deg,
+        py::arg("push_duration") = study.push_duration, py::arg("max_dv") = study.max_dv,
+        py::arg("iterations") = study.iterations, py::arg("directions") = study.directions_deg,
         py::arg("threads") = study.threads,
-        "`legik robustness`: per controller, the largest push on the base the walk survives (bisection over "
-        "`iterations` steps up to max_force N, per direction in degrees, 0 = forward, and gait phase) and the lowest "
+        "`legik robustness`: per controller, the largest push the walk survives as the velocity change of the robot's "
+        "centre of mass over push_duration s (bisection over `iterations` steps up to max_dv m/s, per direction in "
+        "degrees, 0 = forward, and gait phase; the force and impulse too) and the lowest "
         "floor friction it walks on. Returns robustness.json's list (one dict per controller); the walk options of "
         "`legik walk` are keywords (walk_option_names(), but not controller; out= also writes robustness.json). "
         "Walks in parallel (threads 0: all cores) with the GIL released.");

@@ -22,11 +22,11 @@ void RobustnessSettings::validate() const {
     if (!std::isfinite(x) || x <= 0) throw InvalidArgument(std::string("robustness: ") + what + " must be finite and > 0");
   };
   positive(push_duration, "push duration");
-  positive(max_force, "max force");
+  positive(max_dv, "max velocity change");
   positive(min_friction, "min friction");
   positive(max_friction, "max friction");
   if (min_friction >= max_friction) throw InvalidArgument("robustness: min friction must be below max friction");
-  if (force_iterations < 1 || force_iterations > 20 || friction_iterations < 0 || friction_iterations > 20)
+  if (iterations < 1 || iterations > 20 || friction_iterations < 0 || friction_iterations > 20)
     throw InvalidArgument("robustness: iterations must be in 1..20 (friction 0..20)");
   if (directions_deg.empty() || phases.empty()) throw InvalidArgument("robustness: no direction or phase to try");
   for (double d : directions_deg)
@@ -78,6 +78,7 @@ RobustnessReport measureRobustness(const RobotDescription& robot, const WalkSett
 
   RobustnessReport report;
   report.controller = toString(settings.controller.method);
+  report.control = toString(settings.control);
   for (PushPhase phase : study.phases)
     for (double direction : study.directions_deg) {
       PushResult r;
@@ -87,32 +88,39 @@ RobustnessReport measureRobustness(const RobotDescription& robot, const WalkSett
       report.pushes.push_back(r);
     }
   std::atomic<int> walks{0};
-  // Bisection on the force magnitude: survived at `lo` (0 always: the unpushed walk is checked
-  // below), fell at `hi` (or hi = max_force never failed).
+  report.mass = probe.model().totalMass();
+  report.push_duration = study.push_duration;
+  // Bisection on Δv: survived at `lo` (0 always: the unpushed walk is checked below), fell at
+  // `hi` (or hi = max_dv never failed). The force on the base that gives the whole robot Δv over
+  // the push: m Δv / d (the ground's reaction during the push is the walk's answer to it).
+  const double force_per_dv = report.mass / study.push_duration;
   parallelFor(static_cast<int>(report.pushes.size()), study.threads, [&](int i) {
     PushResult& r = report.pushes[i];
     const double angle = r.direction_deg * std::numbers::pi / 180.0;
-    auto survives = [&](double force) {
+    auto survives = [&](double dv) {
       WalkSettings s = settings;
-      s.pushes.push_back({r.push_time, force * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0), study.push_duration});
+      s.pushes.push_back({r.push_time, force_per_dv * dv * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0), study.push_duration});
       ++walks;
       return walksWithoutFalling(robot, s);
     };
-    double lo = 0.0, hi = study.max_force;
+    double lo = 0.0, hi = study.max_dv;
     if (survives(hi)) {
-      r.largest_survived = hi;
-      r.smallest_failed = std::numeric_limits<double>::infinity();
-      return;
+      lo = hi;
+      hi = std::numeric_limits<double>::infinity();
+    } else {
+      for (int k = 0; k < study.iterations; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (survives(mid) ? lo : hi) = mid;
+      }
     }
-    for (int k = 0; k < study.force_iterations; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (survives(mid) ? lo : hi) = mid;
-    }
-    r.largest_survived = lo;
-    r.smallest_failed = hi;
+    r.largest_dv = lo;
+    r.smallest_failed_dv = hi;
+    r.largest_force = force_per_dv * lo;
+    r.largest_impulse = report.mass * lo;
   });
-  report.min_survived = std::numeric_limits<double>::infinity();
-  for (const PushResult& r : report.pushes) report.min_survived = std::min(report.min_survived, r.largest_survived);
+  report.min_dv = std::numeric_limits<double>::infinity();
+  for (const PushResult& r : report.pushes) report.min_dv = std::min(report.min_dv, r.largest_dv);
+  report.min_force = force_per_dv * report.min_dv;
 
   // Friction: bisection between a floor that walks (max) and one that does not (min).
   auto walks_on = [&](double mu) {
@@ -152,11 +160,17 @@ std::string robustnessJson(const std::vector<RobustnessReport>& reports) {
       pushes.push_back({{"direction_deg", p.direction_deg},
                         {"phase", toString(p.phase)},
                         {"push_time_s", p.push_time},
-                        {"largest_survived_N", p.largest_survived},
-                        {"smallest_failed_N", std::isfinite(p.smallest_failed) ? nlohmann::json(p.smallest_failed) : nlohmann::json(nullptr)}});
+                        {"largest_dv_m_s", p.largest_dv},
+                        {"smallest_failed_dv_m_s", std::isfinite(p.smallest_failed_dv) ? nlohmann::json(p.smallest_failed_dv) : nlohmann::json(nullptr)},
+                        {"largest_impulse_N_s", p.largest_impulse},
+                        {"largest_survived_N", p.largest_force}});
     all.push_back({{"controller", r.controller},
+                   {"control", r.control},
+                   {"mass_kg", r.mass},
+                   {"push_duration_s", r.push_duration},
                    {"pushes", pushes},
-                   {"min_survived_N", r.min_survived},
+                   {"min_dv_m_s", r.min_dv},
+                   {"min_survived_N", r.min_force},
                    {"lowest_friction", std::isfinite(r.lowest_friction) ? nlohmann::json(r.lowest_friction) : nlohmann::json(nullptr)},
                    {"walks", r.walks}});
   }

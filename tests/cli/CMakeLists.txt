@@ -74,7 +74,7 @@ legik_cli_error(bad_friction "--friction must be in (0, 10]" walk --friction 0 -
 legik_cli_error(bad_reading "unknown --method2-swing 'bogus'" walk --method2-swing bogus --out ${_out})
 add_test(NAME cli.walk_pushed COMMAND ${_scratch} $<TARGET_FILE:legik> walk --cycles 1 --push 2,6,-4,0.1 --no-figures --no-physics-floor --out ${_out}/pushed)
 add_test(NAME cli.robustness_tiny
-         COMMAND ${_scratch} sh -c "'$<TARGET_FILE:legik>' robustness --controllers method1 --directions 90 --iterations 1 --no-figures --out '${_out}/rob' && grep -q largest_survived_N '${_out}/rob/robustness.json'")
+         COMMAND ${_scratch} sh -c "'$<TARGET_FILE:legik>' robustness --controllers method1 --directions 90 --iterations 1 --no-figures --out '${_out}/rob' && grep -q largest_dv_m_s '${_out}/rob/robustness.json'")
 set_tests_properties(cli.robustness_tiny PROPERTIES LABELS long TIMEOUT 300)
 
 # The speed sweep on a tiny grid: two walks in parallel, its table, CSV (one row per walk, the

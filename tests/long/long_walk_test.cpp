@@ -84,21 +84,28 @@ TEST(Robustness, BisectsTheLargestSurvivablePushOnATinyGrid) {
   RobustnessSettings study;
   study.directions_deg = {90.0};
   study.phases = {PushPhase::FourLegStance};
-  study.force_iterations = 3;
+  study.iterations = 3;
   study.friction_iterations = 2;
   study.cycles = 2;
   const RobustnessReport r = measureRobustness(robot, settings, study);
   ASSERT_EQ(r.pushes.size(), 1u);
   const PushResult& p = r.pushes[0];
-  // The bracket is consistent: the survived force walks, the failed one falls, and they are one
-  // bisection step (max / 2^3) apart.
-  EXPECT_LT(p.largest_survived, p.smallest_failed);
-  EXPECT_NEAR(p.smallest_failed - p.largest_survived, study.max_force / 8.0, 1e-12);
+  // The bracket is consistent: the survived Δv walks, the failed one falls, and they are one
+  // bisection step (max / 2^3) apart. The push that gives Δv: the force m Δv / d on the base, m
+  // the sum of the URDF's link masses (read here from MuJoCo's own body masses).
+  EXPECT_LT(p.largest_dv, p.smallest_failed_dv);
+  EXPECT_NEAR(p.smallest_failed_dv - p.largest_dv, study.max_dv / 8.0, 1e-12);
+  WalkSimulation probe(robot, settings);
+  double mass = 0.0;
+  for (int b = 0; b < probe.mujoco().mjModelPtr()->nbody; ++b) mass += probe.mujoco().mjModelPtr()->body_mass[b];
+  EXPECT_NEAR(r.mass, mass, 1e-9 * mass);
+  EXPECT_NEAR(p.largest_force, mass * p.largest_dv / study.push_duration, 1e-9 * (1.0 + p.largest_force));
+  EXPECT_NEAR(p.largest_impulse, mass * p.largest_dv, 1e-9 * (1.0 + p.largest_impulse));
   WalkSettings s = settings;
   s.gait.cycles = study.cycles;
-  s.pushes = {{p.push_time, p.largest_survived * Eigen::Vector3d::UnitY(), study.push_duration}};
+  s.pushes = {{p.push_time, mass * p.largest_dv / study.push_duration * Eigen::Vector3d::UnitY(), study.push_duration}};
   EXPECT_TRUE(walksWithoutFalling(robot, s));
-  s.pushes[0].force = p.smallest_failed * Eigen::Vector3d::UnitY();
+  s.pushes[0].force = mass * p.smallest_failed_dv / study.push_duration * Eigen::Vector3d::UnitY();
   EXPECT_FALSE(walksWithoutFalling(robot, s));
   EXPECT_GT(r.lowest_friction, study.min_friction - 1e-12);
   EXPECT_LE(r.lowest_friction, study.max_friction);

@@ -15,11 +15,11 @@ def test_robustness_equals_the_command_line(cli, tmp_path):
     requires_sim()
     # One direction, one bisection step, 2 s cycles: 8 short walks.
     subprocess.run([cli, "robustness", "--controllers", "method1", "--directions", "90", "--iterations", "1",
-                    "--period", "2", "--max-force", "20", "--no-figures", "--out", str(tmp_path)],
+                    "--period", "2", "--max-dv", "0.5", "--no-figures", "--out", str(tmp_path)],
                    check=True, capture_output=True)
     expected = json.loads((tmp_path / "robustness.json").read_text())
     got = legik.robustness(LITTLEDOG, controllers=["method1"], directions=[90], iterations=1, period=2.0,
-                           max_force=20.0, out=str(tmp_path / "py"))
+                           max_dv=0.5, out=str(tmp_path / "py"))
     assert got == expected
     assert json.loads((tmp_path / "py" / "robustness.json").read_text()) == expected
     report = got[0]
