@@ -211,6 +211,9 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
   }
   const bool needs_zmp = s.pattern.name == "trot" || s.pattern.name == "walking_trot" || s.pattern.name == "pace" ||
                          s.pattern.name == "bound";
+  // The robot's period is a crawl's (LittleDog: 6 s, a trot's swing of 3 s falls within 1.1 s):
+  // the dynamic gaits bring their own unless --period says otherwise.
+  if (needs_zmp && !o.period) s.pattern.period = dynamicGaitPeriod(robot, robot.buildModel());
   if (o.cog_plan == "auto")
     s.cog_plan = s.pattern.period >= kStaticPlanShortestPeriod && !needs_zmp ? CogPlan::Static : CogPlan::Zmp;
   else s.cog_plan = parseCogPlan(o.cog_plan);
@@ -285,6 +288,8 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
   requireSwingWithinReach(robot, model, s.gait.stride, s.gait.lift_height);
   GaitSettings gait = s.gait;
   gait.pattern = gaitPatternFor(robot, model, s);  // the gait's own checks, before simulating
+  // The dynamic plan's cart-table height is measured when the walk starts: checked as dynamic.
+  if (s.cog_plan == CogPlan::Zmp && gait.zmp_height == 0.0) gait.zmp_height = kZmpHeightToBeMeasured;
   legik::validate(gait);
   return s;
 }

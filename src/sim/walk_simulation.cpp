@@ -83,7 +83,12 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   gait_settings_ = settings_.gait;
   gait_settings_.pattern = gaitPatternFor(robot_, model_, settings_);
   if (settings_.commanded()) gait_settings_.cycles = 0;  // open-ended: the commands decide
-  legik::validate(gait_settings_);
+  {
+    // The dynamic plan's cart-table height is measured after settling (below): checked as dynamic.
+    GaitSettings checked = gait_settings_;
+    if (settings_.cog_plan == CogPlan::Zmp && checked.zmp_height == 0.0) checked.zmp_height = kZmpHeightToBeMeasured;
+    legik::validate(checked);
+  }
   // A swing the control rate cannot resolve is not tracked, it is skipped: the quintic swing
   // spline needs a handful of ticks to be followed at all; 10 is the least we accept.
   constexpr double min_swing_ticks = 10.0;

@@ -38,6 +38,9 @@ enum class CogPlan { Static, Zmp };
 const char* toString(CogPlan plan);
 // "static" | "zmp"; InvalidArgument naming the text otherwise.
 CogPlan parseCogPlan(const std::string& name);
+// The zmp_height a gait is validated with before the walk measures the real one (any positive
+// value: it marks the plan as the dynamic one, which takes line and point support).
+inline constexpr double kZmpHeightToBeMeasured = 1.0;
 
 // Servo mode: a feed-forward torque added to the joint PD servos, τ = τ_ff + K(q_d − q) + B(q̇_d − q̇).
 // Gravity: the contact-consistent torques holding the measured state against h(q, v) (a = 0);
