@@ -176,6 +176,15 @@ TEST(GaitPattern, PresetsPairTheLegsTheirNamesSay) {
   EXPECT_EQ(tripod.lift_off[3], tripod.lift_off[1]);
   EXPECT_DOUBLE_EQ(std::abs(tripod.lift_off[0] - tripod.lift_off[1]), 0.5);
   EXPECT_EQ(tripod.minimumStanceLegs(), 3);
+  // Duty 0.6: a triangle swings for 0.4 of the cycle, and between the swings every foot is down
+  // for 0.1 of it (the static COG plan moves the COG only then).
+  int all_down = 0, samples = 0;
+  for (double p = 0.0005; p < 1.0; p += 0.001, ++samples) {
+    const int s = stanceAt(tripod, p);
+    EXPECT_TRUE(s == 3 || s == 6) << p;
+    if (s == 6) ++all_down;
+  }
+  EXPECT_NEAR(static_cast<double>(all_down) / samples, 0.2, 0.002);
   const GaitPattern wave = gaitPreset("wave", 3.0, hex, hex_order, 0.5);
   EXPECT_EQ(wave.minimumStanceLegs(), 5);
   for (double p = 0.0005; p < 1.0; p += 0.001) EXPECT_GE(stanceAt(wave, p), 5) << p;

@@ -52,7 +52,8 @@ GaitPattern twoGroups(std::string name, double period, std::span<const int> grou
 //   crawl, wave     one leg at a time in `order` (see oneLegAtATime), swing fraction f;
 //   walking_trot    diagonal pairs, duty 0.6 (s = 0.4);       trot   diagonal pairs, duty 0.5;
 //   pace            lateral pairs (left, right), duty 0.5;    bound  front pair, hind pair, duty 0.5;
-//   tripod          six legs: front and hind of one side with the middle of the other, duty 0.5;
+//   tripod          six legs: front and hind of one side with the middle of the other, duty 0.6
+//                   (s = 0.4: a shift with every foot down between the triangles, for the static COG plan);
 //   stand           no swings.
 // Throws InvalidArgument naming the gait and the reason (an unknown name, a pair gait on a robot
 // without two legs per side, a tripod without six legs).

@@ -143,6 +143,10 @@ GaitPattern gaitPreset(std::string_view name, double period, Footprint footprint
       fail(name, "needs six legs, three on each side, got " + std::to_string(l.per_side[0]) + " left and " +
                      std::to_string(l.per_side[1]) + " right");
     for (int i = 0; i < n; ++i) group[i] = (l.side[i] + l.rank[i]) % 2;
+    // Duty 0.6, as the walking trot: the static COG plan moves the COG only while every foot
+    // is down, and at duty 0.5 there is no such time, so its reference stepped from one
+    // triangle's hold to the next at every switch (37 mm on the hexapod, which fell).
+    share = 0.4;
   } else {
     std::string known;
     for (const std::string& k : gaitPresetNames()) known += (known.empty() ? "" : ", ") + k;
