@@ -320,7 +320,6 @@ class Gait {
   double start_time_ = 0.0;
   double last_replan_ = -std::numeric_limits<double>::infinity();
   double next_event_ = -std::numeric_limits<double>::infinity();
-  long mode_counter_ = 0;
   BalancePlan balance_;
   std::vector<SupportMode> modes_;
   int mode_count_ = 0;
