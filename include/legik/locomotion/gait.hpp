@@ -284,7 +284,7 @@ class Gait {
   // Sets the (already clamped) command as the filter's target and asks for a re-plan.
   void applyCommand(const VelocityCommand& u);
   // How far the command u would move the footprint at `time` (m), against the command applied.
-  double footprintShiftAt(double time, const VelocityCommand& u);
+  double footprintShiftAt(double time, const VelocityCommand& u) const;
   // The end of the cycle under way (a step of it has lifted off, another has not); NaN: none.
   double cycleUnderWayEnd() const;
   // Throws (construction only): plans the walk ahead from the default command with ideal tracking.

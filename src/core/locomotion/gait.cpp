@@ -294,12 +294,11 @@ void Gait::applyCommand(const VelocityCommand& u) {
     next_event_ = -std::numeric_limits<double>::infinity();
 }
 
-double Gait::footprintShiftAt(double time, const VelocityCommand& u) {
-  const VelocityCommand applied = frame_.filter().target();
+double Gait::footprintShiftAt(double time, const VelocityCommand& u) const {
   const PlanarPose before = frame_.predict(time);
-  frame_.filter().setTarget(u);
-  const PlanarPose after = frame_.predict(time);
-  frame_.filter().setTarget(applied);
+  HeadingFrame trial = frame_;  // a value: poses and the filter's state
+  trial.filter().setTarget(u);
+  const PlanarPose after = trial.predict(time);
   double shift = 0.0;
   for (const Eigen::Vector2d& r : footprint_) shift = std::max(shift, (after.toWorld(r) - before.toWorld(r)).norm());
   return shift;
