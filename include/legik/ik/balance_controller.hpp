@@ -99,15 +99,26 @@ struct BalanceTasks {
   // The stance rows' target: empty (the default) for 0, the velocity level's "feet do not
   // move"; otherwise one entry per stance row, e.g. −J̇_stance v at the acceleration level.
   Eigen::Ref<const Eigen::VectorXd> stance_velocity = Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
+  // Bounds on the joints' part of the solution, n = nv − 6 entries each (lower ≤ upper), or
+  // empty (the default) for none: q̇ bounds at the velocity level, a bounds at the acceleration
+  // level (jointVelocityBounds / jointAccelerationBounds, joint_bounds.hpp). They rank above
+  // every task (see BalanceController::solve).
+  Eigen::Ref<const Eigen::VectorXd> joint_lower = Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
+  Eigen::Ref<const Eigen::VectorXd> joint_upper = Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
 };
 
 // The solution and its diagnostics. Construct once with nv; solve() fills it in place.
 struct BalanceResult {
   explicit BalanceResult(int nv)
-      : qdot(Eigen::VectorXd::Zero(nv)), joint_qdot(Eigen::VectorXd::Zero(nv - 6)) {}
+      : qdot(Eigen::VectorXd::Zero(nv)), joint_qdot(Eigen::VectorXd::Zero(nv - 6)),
+        joint_at_bound(Eigen::VectorXi::Zero(nv - 6)) {}
 
   Eigen::VectorXd qdot;        // nv: [q̇_r; ṗ_b; ω_b]
   Eigen::VectorXd joint_qdot;  // n = nv − 6: q̇_r, the command sent on (SPEC §6)
+  // With joint bounds: −1 / +1 for a joint held at its lower / upper bound, 0 for a free one;
+  // saturated_joints counts the held ones (0 without bounds).
+  Eigen::VectorXi joint_at_bound;
+  int saturated_joints = 0;
   SolveStatus status = SolveStatus::Ok;  // Singular: an undamped J_A/J_B/J_swing/J_P inversion
                                          // met a rank-deficient matrix (answer finite, via SVD)
   BalanceMethod method = BalanceMethod::Method3;
@@ -139,7 +150,15 @@ class BalanceController {
   void setMethod(BalanceMethod method) { config_.method = method; }
 
   // One controller tick with the configured method. No allocation. Throws InvalidArgument on
-  // inconsistent sizes (columns ≠ nv, rows above capacity, velocity sizes).
+  // inconsistent sizes (columns ≠ nv, rows above capacity, velocity or bound sizes).
+  //
+  // Joint bounds (BalanceTasks::joint_lower/upper) are hard constraints above every task, by
+  // saturation in the null space (Flacco, De Luca & Khatib 2012, "SNS", without its task
+  // scaling): solve; if joints leave their bounds, hold the one furthest out at its bound — its
+  // column removed from every Jacobian and its share J_j q̇_j moved to the targets — and solve
+  // the whole method again for the other joints; repeat until every free joint is inside. Each
+  // held joint costs one more solve. Tasks the remaining joints cannot meet are met as well as
+  // the method meets a conflict: the priorities hold, the lower tasks give way first.
   void solve(const BalanceTasks& tasks, BalanceResult& result);
 
   // The factorizations of the last solve, for analysis (J_A here is [stance; cogxy; swing]).
@@ -151,6 +170,12 @@ class BalanceController {
 
  private:
   void load(const BalanceTasks& tasks);
+  // The analyses of J_A and J_B (σ_min) and J_B's copy of J_A's top rows, after a load or a hold.
+  void analyzeStack();
+  // The configured method on the loaded stack; writes q̇ and the λ used.
+  SolveStatus runMethod(double& lambda, Eigen::Ref<Eigen::VectorXd> qdot);
+  // Holds joint j at q̇_j = value: its share moves to the targets, its column leaves J_A and J_P.
+  void holdJoint(int j, double value);
   // The lowest level, shared by the three methods: q̇ += N J_P# y (see PostureTracking), with
   // N = N_A (through_B false) or N_B N_A^λ (true), A_ factorized with the method's damping.
   void addPosture(bool through_B, Eigen::Ref<Eigen::VectorXd> qdot);
@@ -177,6 +202,7 @@ class BalanceController {
   PseudoInverse posture_gain_;  // J_P N J_P# (compensated posture)
   Eigen::MatrixXd posture_basis_, identity_P_;  // N J_P# (nv × posture rows), I
   Eigen::VectorXd term_, term2_, rows_work_, posture_input_;
+  Eigen::VectorXd held_;  // n: the held joints' values (0 for free joints)
 };
 
 }  // namespace legik

@@ -106,6 +106,9 @@ class PseudoInverse {
     return J_.topLeftCorner(rows_, cols_);
   }
   void endMatrix() { formGram(); }
+  // Sets column `col` of the stored J to zero and re-forms J Jᵀ: a variable held fixed (a joint
+  // at its limit, BalanceController), which every J# then leaves at 0. Stage 2 and 3 follow.
+  void zeroColumn(int col);
   // Stage 1 alternative: J = the first `rows` rows of other's matrix. J Jᵀ is their leading
   // block, and so is the Cholesky factor (adopted if other holds the undamped one, e.g. after
   // other.analyze(Analysis::SigmaMin)): nothing is recomputed.

@@ -106,6 +106,11 @@ class LocomotionController {
   // holds the sphere's centre. Throws InvalidArgument unless finite and ≥ 0.
   void setContactRadius(double radius);
   double contactRadius() const { return contact_radius_; }
+  // Bounds on the joints' part of the next solves (n each; q̇ at the velocity level, a at the
+  // acceleration level: joint_bounds.hpp), hard constraints above every task; clearJointBounds
+  // drops them. Copied; throws InvalidArgument unless both have n entries.
+  void setJointBounds(const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper);
+  void clearJointBounds() { bounded_ = false; }
 
   // One tick, in two stages: the kinematics at the measured configuration (after which the
   // feet and COG below are current, e.g. for the gait to re-plan from), then the solve.
@@ -171,6 +176,8 @@ class LocomotionController {
   Eigen::VectorXd stance_target_;
   Eigen::MatrixXd stance_, swing_, cogxy_, posture_;  // at capacity; used as top rows
   Eigen::VectorXd swing_velocity_, cogxy_velocity_, posture_velocity_;
+  Eigen::VectorXd joint_lower_, joint_upper_;  // n: the bounds of setJointBounds
+  bool bounded_ = false;
   int stance_rows_ = 0, swing_rows_ = 0;
   BalanceController solver_;
   BalanceResult result_;

@@ -30,6 +30,9 @@ const char* toString(SwingInverse reading) {
 
 namespace {
 
+// A joint counts as outside its bound beyond this, relative to 1 + |q̇_j| (round-off of a solve).
+constexpr double kBoundTolerance = 1e-12;
+
 void requireNonNegative(const char* name, double value) {
   if (!(value >= 0.0) || !std::isfinite(value)) {
     throw InvalidArgument(std::string("BalanceConfig: ") + name + " = " + std::to_string(value) +
@@ -80,6 +83,7 @@ BalanceController::BalanceController(const BalanceCapacity& capacity, const Bala
   identity_P_ = Eigen::MatrixXd::Identity(rows_P, rows_P);
   posture_input_.setZero(rows_P);
   rows_work_.setZero(std::max(rows_A, capacity.max_posture_rows));
+  held_.setZero(nv - 6);
   setConfig(config);
 }
 
@@ -110,6 +114,9 @@ void BalanceController::load(const BalanceTasks& t) {
   requireSize("cogxy_velocity", t.cogxy_velocity.size(), t.cogxy.rows());
   requireSize("posture_velocity", t.posture_velocity.size(), t.posture.rows());
   if (t.stance_velocity.size() != 0) requireSize("stance_velocity", t.stance_velocity.size(), t.stance.rows());
+  if (t.joint_lower.size() != t.joint_upper.size() || (t.joint_lower.size() != 0 && t.joint_lower.size() != nv - 6))
+    throw InvalidArgument("BalanceController::solve: joint bounds have sizes " + std::to_string(t.joint_lower.size()) +
+                          " and " + std::to_string(t.joint_upper.size()) + ", expected 0 or n = " + std::to_string(nv - 6));
   stance_rows_ = static_cast<int>(t.stance.rows());
   cogxy_rows_ = static_cast<int>(t.cogxy.rows());
   swing_rows_ = static_cast<int>(t.swing.rows());
@@ -133,11 +140,15 @@ void BalanceController::load(const BalanceTasks& t) {
   xP_.head(posture_rows_) = t.posture_velocity;
 
   P_.setMatrix(t.posture);
+  analyzeStack();
+}
+
+void BalanceController::analyzeStack() {
   // σ_min of J_A and J_B: diagnostics, singularity test of the undamped inversions, adaptive λ.
   // From the undamped Cholesky factors (which factorize(0) then reuses) by inverse iteration.
   const bool diagnostics = config_.sigma_min_diagnostics;
   if (diagnostics || config_.method == BalanceMethod::AdaptiveMethod3) A_.analyze(Analysis::SigmaMin);
-  B_.setLeadingRows(A_, rows_B);
+  B_.setLeadingRows(A_, stance_rows_ + cogxy_rows_);
   if (!diagnostics) return;
   if (swing_rows_ == 0) {
     B_.setDiagnostics(A_.diagnostics());  // J_B = J_A: do not analyze it twice
@@ -219,22 +230,37 @@ void BalanceController::solve(const BalanceTasks& tasks, BalanceResult& result) 
   }
   load(tasks);
   double lambda = 0.0;
-  switch (config_.method) {
-    case BalanceMethod::Method1:
-      result.status = method1(result.qdot);
-      break;
-    case BalanceMethod::Method2:
-      lambda = config_.lambda;
-      result.status = method2(lambda, result.qdot);
-      break;
-    case BalanceMethod::Method3:
-      lambda = config_.lambda;
-      result.status = method3(lambda, result.qdot);
-      break;
-    case BalanceMethod::AdaptiveMethod3:
-      lambda = adaptiveDamping(A_.diagnostics().sigma_min, config_.epsilon, config_.lambda_max);
-      result.status = method3(lambda, result.qdot);
-      break;
+  result.status = runMethod(lambda, result.qdot);
+  result.joint_at_bound.setZero();
+  result.saturated_joints = 0;
+  const int n = capacity_.nv - 6;
+  if (tasks.joint_lower.size() > 0) {
+    // SNS: hold the joint furthest outside its bound, solve again, until the free ones are inside.
+    held_.setZero();
+    for (;;) {
+      int worst = -1;
+      double worst_excess = 0.0;
+      for (int j = 0; j < n; ++j) {
+        if (result.joint_at_bound[j] != 0) continue;
+        const double q = result.qdot[j], lo = tasks.joint_lower[j], hi = tasks.joint_upper[j];
+        const double excess = std::max(q - hi, lo - q);
+        if (excess > kBoundTolerance * (1.0 + std::abs(q)) && excess > worst_excess) {
+          worst = j;
+          worst_excess = excess;
+        }
+      }
+      if (worst < 0) break;
+      const double q = result.qdot[worst], hi = tasks.joint_upper[worst];
+      const bool upper = q > hi;
+      result.joint_at_bound[worst] = upper ? 1 : -1;
+      ++result.saturated_joints;
+      // The bound crossed (lower ≤ upper expected; if not, the upper one wins: defined, finite).
+      const double value = upper ? hi : std::min(tasks.joint_lower[worst], hi);
+      held_[worst] = value;
+      holdJoint(worst, value);
+      analyzeStack();
+      result.status = runMethod(lambda, result.qdot);
+    }
   }
   result.method = config_.method;
   result.lambda = lambda;
@@ -242,8 +268,40 @@ void BalanceController::solve(const BalanceTasks& tasks, BalanceResult& result) 
   const bool have_A = config_.sigma_min_diagnostics || config_.method == BalanceMethod::AdaptiveMethod3;
   result.sigma_min_A = have_A ? A_.diagnostics().sigma_min : nan;  // from the SVD if it ran
   result.sigma_min_B = config_.sigma_min_diagnostics ? B_.diagnostics().sigma_min : nan;
-  result.joint_qdot = result.qdot.head(capacity_.nv - 6);
+  // The errors of the stack as solved (the held joints' shares are in its targets), then the
+  // held joints' values: q̇ = q̇_free + Σ e_j q̇_j (q̇_free is 0 there up to round-off).
   evaluate(result);
+  if (result.saturated_joints > 0)
+    for (int j = 0; j < n; ++j)
+      if (result.joint_at_bound[j] != 0) result.qdot[j] = held_[j];
+  result.joint_qdot = result.qdot.head(n);
+}
+
+SolveStatus BalanceController::runMethod(double& lambda, Eigen::Ref<Eigen::VectorXd> qdot) {
+  lambda = 0.0;
+  switch (config_.method) {
+    case BalanceMethod::Method1:
+      return method1(qdot);
+    case BalanceMethod::Method2:
+      lambda = config_.lambda;
+      return method2(lambda, qdot);
+    case BalanceMethod::Method3:
+      lambda = config_.lambda;
+      return method3(lambda, qdot);
+    case BalanceMethod::AdaptiveMethod3:
+      lambda = adaptiveDamping(A_.diagnostics().sigma_min, config_.epsilon, config_.lambda_max);
+      return method3(lambda, qdot);
+  }
+  return SolveStatus::Singular;  // unreachable
+}
+
+void BalanceController::holdJoint(int j, double value) {
+  // J x = b with x_j = value fixed reads J' x' = b − J_j value (J' = J with column j zeroed):
+  // every J'# and N' then leave x_j at 0, so no level moves it; x_j is added back at the end.
+  xA().noalias() -= value * A_.matrix().col(j);
+  xP().noalias() -= value * P_.matrix().col(j);
+  A_.zeroColumn(j);
+  P_.zeroColumn(j);
 }
 
 void BalanceController::evaluate(BalanceResult& result) {

@@ -86,6 +86,14 @@ void PseudoInverse::formGram() {
   path_ = Path::None;
 }
 
+void PseudoInverse::zeroColumn(int col) {
+  if (col < 0 || col >= cols_)
+    throw InvalidArgument("PseudoInverse::zeroColumn: column " + std::to_string(col) + " of a matrix with " +
+                          std::to_string(cols_));
+  J_.col(col).head(rows_).setZero();
+  formGram();
+}
+
 void PseudoInverse::setLeadingRows(const PseudoInverse& other, int rows) {
   if (rows < 0 || rows > other.rows_) {
     throw InvalidArgument("PseudoInverse::setLeadingRows: " + std::to_string(rows) +

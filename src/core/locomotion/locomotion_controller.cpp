@@ -66,6 +66,8 @@ LocomotionController::LocomotionController(const Model& model, std::span<const i
       swing_velocity_(Eigen::VectorXd::Zero(3 * legs_)),
       cogxy_velocity_(2),
       posture_velocity_(4),
+      joint_lower_(Eigen::VectorXd::Zero(model.jointCount())),
+      joint_upper_(Eigen::VectorXd::Zero(model.jointCount())),
       solver_(BalanceCapacity{model.velocityCount(), 3 * legs_, 3 * legs_, 2, 4}, config),
       result_(model.velocityCount()),
       distortion_solver_(model.velocityCount(), 3 * legs_, 2, 3 * legs_) {
@@ -90,6 +92,17 @@ void LocomotionController::setContactRadius(double radius) {
   if (!std::isfinite(radius) || radius < 0.0)
     throw InvalidArgument("LocomotionController: contact radius must be finite and >= 0, got " + std::to_string(radius));
   contact_radius_ = radius;
+}
+
+void LocomotionController::setJointBounds(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                                          const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  const int n = model_.jointCount();
+  if (lower.size() != n || upper.size() != n)
+    throw InvalidArgument("LocomotionController::setJointBounds: bounds of sizes " + std::to_string(lower.size()) +
+                          " and " + std::to_string(upper.size()) + ", expected n = " + std::to_string(n));
+  joint_lower_ = lower;
+  joint_upper_ = upper;
+  bounded_ = true;
 }
 
 void LocomotionController::setConfiguration(const Configuration& q) {
@@ -185,10 +198,12 @@ const BalanceResult& LocomotionController::solve(const LocomotionReferences& ref
   buildTasks(refs);
   // The velocity level keeps the stance target implicit (0); the acceleration level passes it.
   const int stance_target_rows = level_ == ControlLevel::Acceleration ? stance_rows_ : 0;
+  const int bound_rows = bounded_ ? model_.jointCount() : 0;
   const BalanceTasks tasks{stance_.topRows(stance_rows_),      cogxy_,
                            posture_,                           cogxy_velocity_,
                            posture_velocity_,                  swing_.topRows(swing_rows_),
-                           swing_velocity_.head(swing_rows_),  stance_target_.head(stance_target_rows)};
+                           swing_velocity_.head(swing_rows_),  stance_target_.head(stance_target_rows),
+                           joint_lower_.head(bound_rows),      joint_upper_.head(bound_rows)};
   solver_.solve(tasks, result_);
   distortion_computed_ = compute_distortion_ && swing_rows_ > 0;
   if (distortion_computed_) {
