@@ -84,6 +84,10 @@ const std::vector<WalkOption>& walkOptions() {
                        "What the stance rows hold still: rolling (the foot sphere's contact point: it may roll) | centre (the "
                        "sphere's centre, the paper's reading)",
                        true));
+    t.push_back(option("joint_limits", &O::joint_limits,
+                       "The URDF's joint limits the solve holds, above every task: off (the paper's IK, which knows "
+                       "none) | position (the ranges) | all (also the velocity limits)",
+                       true));
     t.push_back(option("footholds", &O::footholds,
                        "Where a foothold is the footprint carried by the command: auto (cycle_end for the crawl and wave, "
                        "mid_stance otherwise) | cycle_end (the paper's) | mid_stance (Raibert's)",
@@ -261,6 +265,7 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
       }
     }
   }
+  s.joint_limits = parseJointLimitMode(o.joint_limits);
   if (o.contact_point == "rolling") s.rolling_contact = true;
   else if (o.contact_point == "centre") s.rolling_contact = false;
   else throw InvalidArgument("unknown --contact-point '" + o.contact_point + "' (choose rolling or centre)");

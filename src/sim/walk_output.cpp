@@ -134,6 +134,8 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"stance_centre_travel_max", m.stance_centre_travel_max},
                  {"clamped_commands", m.clamped_commands},
                  {"deferred_commands", m.deferred_commands},
+                 {"joint_limit_tick_share", m.joint_limit_share},
+                 {"joints_held_max", m.joints_held_max},
                  {"smallest_command_scale", m.smallest_command_scale},
                  {"foothold_fallbacks", m.foothold_fallbacks},
                  {"command_segments", segments(m)},
@@ -208,6 +210,9 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
        }},
       {"commands clamped", [](const WalkMetrics& m) { return std::to_string(m.clamped_commands); }},
       {"commands deferred to the cycle end", [](const WalkMetrics& m) { return std::to_string(m.deferred_commands); }},
+      {"ticks holding a joint limit [%] / most joints", [&](const WalkMetrics& m) {
+         return fixed(100.0 * m.joint_limit_share, 1) + " / " + std::to_string(m.joints_held_max);
+       }},
       {"MuJoCo warnings", [](const WalkMetrics& m) { return std::to_string(m.physics_warnings); }},
       {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},
       {"wall / physics floor", [&](const WalkMetrics& m) { return m.floor_ratio > 0 ? fixed(m.floor_ratio, 2) : std::string("-"); }},

@@ -48,6 +48,17 @@ ServoFeedforward parseServoFeedforward(const std::string& name) {
   throw InvalidArgument("unknown servo feed-forward '" + name + "' (choose none, gravity or dynamics)");
 }
 
+const char* toString(JointLimitMode mode) {
+  return mode == JointLimitMode::Off ? "off" : (mode == JointLimitMode::Position ? "position" : "all");
+}
+
+JointLimitMode parseJointLimitMode(const std::string& name) {
+  if (name == "off") return JointLimitMode::Off;
+  if (name == "position") return JointLimitMode::Position;
+  if (name == "all") return JointLimitMode::PositionAndVelocity;
+  throw InvalidArgument("unknown joint limits '" + name + "' (choose position, all or off)");
+}
+
 std::vector<int> defaultSwingOrder(Footprint footprint) {
   // Right side (y < 0) first, each side from the hindmost (smallest x) forward; ties by index.
   std::vector<int> order(footprint.size());
@@ -111,6 +122,9 @@ void WalkSettings::validate() const {
       throw InvalidArgument("walk: the knee guard's margin, stiffness and damping must be finite and >= 0, got " +
                             std::to_string(torque_knee_guard.margin) + ", " + std::to_string(torque_knee_guard.stiffness) +
                             ", " + std::to_string(torque_knee_guard.damping));
+  if (!std::isfinite(joint_limit_brake) || joint_limit_brake <= 0)
+    throw InvalidArgument("walk: the joint-limit braking acceleration must be finite and > 0, got " +
+                          std::to_string(joint_limit_brake));
   if (!std::isfinite(torque_joint_damping) || torque_joint_damping < 0)
     throw InvalidArgument("walk: torque joint damping must be finite and >= 0, got " + std::to_string(torque_joint_damping));
   for (const Push& push : pushes) {

@@ -158,6 +158,10 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   qdot_desired_ = Eigen::VectorXd::Zero(n);
   torque_ = Eigen::VectorXd::Zero(n);
   torque_limit_ = robot_.torqueLimits(model_);
+  joint_limits_ = JointLimits::of(model_);
+  if (settings_.joint_limits != JointLimitMode::PositionAndVelocity) joint_limits_.velocity.setConstant(std::numeric_limits<double>::infinity());
+  joint_lower_ = Eigen::VectorXd::Zero(n);
+  joint_upper_ = Eigen::VectorXd::Zero(n);
   forces_ = Eigen::VectorXd::Zero(legs_);
   feedforward_ = Eigen::VectorXd::Zero(n);
   shares_.fill(1.0);
@@ -499,6 +503,12 @@ bool WalkSimulation::tick() {
   WalkSample& s = log_.back();
   s.lift_off = lift_off;
   if (torque_controller_) {
+    if (settings_.joint_limits != JointLimitMode::Off) {
+      // Accelerations from which every joint can still stop at its limit (joint_bounds.hpp).
+      jointAccelerationBounds(joint_limits_, q_.joints, v_.head(model_.jointCount()), dt, settings_.joint_limit_brake,
+                              joint_lower_, joint_upper_);
+      controller_->setJointBounds(joint_lower_, joint_upper_);
+    }
     const ContactTorques* solution;
     if (settings_.torque_load_ramp > 0) {
       loadShares(refs);
@@ -515,6 +525,11 @@ bool WalkSimulation::tick() {
     s.forces_feasible = solution->all_pushing && solution->all_in_cone;
     driveTorques(*solution, s);
   } else {
+    if (settings_.joint_limits != JointLimitMode::Off) {
+      // The rates that keep the integrated command q* inside the joints' ranges (joint_bounds.hpp).
+      jointVelocityBounds(joint_limits_, q_desired_, dt, joint_lower_, joint_upper_);
+      controller_->setJointBounds(joint_lower_, joint_upper_);
+    }
     const BalanceResult& result = controller_->solve(refs);
     if (ff_solver_) computeFeedforward(result.joint_qdot);
     q_desired_ += dt * result.joint_qdot;
@@ -550,6 +565,7 @@ void WalkSimulation::record(const LocomotionReferences& refs, const BalanceResul
     if (s.swing_leg < 0 && refs.swing.contains(leg)) s.swing_leg = leg;
   }
   s.joint_qdot = result.joint_qdot;
+  s.joints_held = result.saturated_joints;
   s.sigma_min_A = result.sigma_min_A;
   s.sigma_min_B = result.sigma_min_B;
   s.lambda = result.lambda;

@@ -74,6 +74,7 @@ def changed(tmp_path):
         "path": ({"path": write_path(tmp_path)}, "goal", [[0.05, 0.0, 0.0], [0.05, 0.05, 0.0]]),
         "duration": ({"command": "0:0.02,0,0", "duration": 3.0}, "duration", 3.0),
         "contact_point": ({"contact_point": "centre"}, "rolling_contact", False),
+        "joint_limits": ({"joint_limits": "all"}, "joint_limits", "all"),
         "footholds": ({"footholds": "mid_stance"}, "footholds", "mid_stance"),
         "step_feedback": ({"step_feedback": 0.1}, "step_feedback", 0.1),
         "feedforward": ({"feedforward": "gravity"}, "servo_feedforward", "gravity"),

@@ -37,6 +37,7 @@ struct WalkSample {
   // whether every one pushed and lay in the friction cone (servo mode: none planned, true).
   PerLeg<Eigen::Vector3d> planned_force{};
   bool forces_feasible = true;
+  int joints_held = 0;                              // joints the solve held at a limit's bound
   double norm_E2 = 0.0, norm_E3 = 0.0;              // ‖E_2‖_F, ‖E_3‖_F (swing ticks)
   double sigma_min_A = 0.0, sigma_min_B = 0.0, lambda = 0.0;
   double constraint_residual = 0.0;
@@ -88,6 +89,10 @@ struct WalkMetrics {
   double infeasible_force_share = 0.0;              // torque mode: ticks with a pulling or
                                                     // out-of-cone planned contact force
   double saturated_share = 0.0;                     // of ticks
+  // Joint limits in the solve (WalkSettings::joint_limits): the share of ticks on which it held
+  // at least one joint at a limit's bound, and the most joints held on one tick.
+  double joint_limit_share = 0.0;
+  int joints_held_max = 0;
   double max_constraint_residual = 0.0;             // ‖J_stance q̇‖ of the command: 0 by construction
   // What "the stance feet held" means in the simulation: the largest horizontal distance a
   // foot's contact point slid over the ground during one stance (its sliding velocity

@@ -57,6 +57,7 @@ struct WalkOptions {
   std::vector<std::string> path_poses;
   std::optional<double> duration;            // s of gait time
   std::string contact_point = "rolling";     // rolling | centre: what the stance rows hold
+  std::string joint_limits = "off";          // off | position | all: the limits the solve holds
   std::string footholds = "auto";            // auto | cycle_end | mid_stance
   std::optional<double> step_feedback;       // s, the footstep velocity feedback
   std::string out = "out";                   // the output folder; empty: write nothing

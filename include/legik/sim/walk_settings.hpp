@@ -51,6 +51,12 @@ const char* toString(ServoFeedforward f);
 // "none" | "gravity" | "dynamics"; InvalidArgument naming the text otherwise.
 ServoFeedforward parseServoFeedforward(const std::string& name);
 
+// Which of the URDF's joint limits the solve holds (WalkSettings::joint_limits).
+enum class JointLimitMode { Off, Position, PositionAndVelocity };
+const char* toString(JointLimitMode mode);
+// "off" | "position" | "all"; InvalidArgument naming the text otherwise.
+JointLimitMode parseJointLimitMode(const std::string& name);
+
 // Which gait pattern a walk uses (gaitPreset), made for the robot's legs when the walk starts.
 struct GaitChoice {
   std::string name = "crawl";       // a preset name (gaitPresetNames()) or "custom"
@@ -88,6 +94,14 @@ struct WalkSettings {
   // The stance rows hold each foot sphere's contact point (rolling contact, LocomotionController)
   // rather than its centre: the description's foot radius, or 0 with this off.
   bool rolling_contact = true;
+  // Joint limits (the URDF's) held as hard constraints above every task of the solve
+  // (BalanceController's saturation in the null space): servo mode bounds the commanded q̇ so
+  // that the integrated command stays in range; torque mode bounds the accelerations so that a
+  // joint can still stop at its limit braking at joint_limit_brake. Position: the ranges;
+  // PositionAndVelocity: the velocity limits too. Off (the default, the paper's IK): walks that
+  // lean on a joint's stop fall with them held (docs/joint-limits.md).
+  JointLimitMode joint_limits = JointLimitMode::Off;
+  double joint_limit_brake = 50.0;  // rad/s² (m/s² for a slide), torque mode
   // Commands (issue 17): a timeline of body-velocity commands (`--command T:VX,VY,WZ`), or a goal
   // (a pose or a path of poses) reached by the goal law. With either the gait is open-ended and
   // the walk lasts `duration` s of gait time (0: the timeline's last time + gait.cycles periods;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "legik/control/knee_singularity_guard.hpp"
+#include "legik/ik/joint_bounds.hpp"
 #include "legik/locomotion/gait.hpp"
 #include "legik/locomotion/locomotion_controller.hpp"
 #include "legik/locomotion/locomotion_torque_controller.hpp"
@@ -80,6 +81,8 @@ class WalkSimulation {
   // The ground MuJoCo simulates (the planner's map plus the map error; empty: the flat floor).
   const HeightMap& physicsTerrain() const { return physics_terrain_; }
   double time() const { return t_; }
+  // Servo mode: the joint command q* the servos track (the solve's q̇ integrated), n.
+  const Eigen::VectorXd& commandedJoints() const { return q_desired_; }
   bool fallen() const;
   // The goal law (when the walk has a goal).
   const GoalController* goal() const { return goal_ ? &*goal_ : nullptr; }
@@ -125,6 +128,8 @@ class WalkSimulation {
   bool program_steered_ = false;
   Configuration q_;
   Eigen::VectorXd v_, q_desired_, qdot_desired_, torque_, torque_limit_, forces_;
+  JointLimits joint_limits_;                      // the model's, when settings_.joint_limits
+  Eigen::VectorXd joint_lower_, joint_upper_;     // this tick's bounds on q̇ (servo) or a (torque)
   // Servo feed-forward: its torques (zero when off and while settling) and workspace.
   Eigen::VectorXd feedforward_, ff_h_, ff_a_;
   Eigen::MatrixXd ff_M_;
