@@ -32,10 +32,18 @@ void bindUrdf(py::module_& m) {
       .def_readwrite("foot_link", &LegDescription::foot_link)
       .def_readwrite("foot_offset", &LegDescription::foot_offset)
       .def_readwrite("knee_joint", &LegDescription::knee_joint);
+  py::class_<ServoGains>(m, "ServoGains", "one joint kind's servo: kp, kd, armature")
+      .def(py::init<>())
+      .def_readwrite("kp", &ServoGains::kp)
+      .def_readwrite("kd", &ServoGains::kd)
+      .def_readwrite("armature", &ServoGains::armature);
   py::class_<ServoSettings>(m, "ServoSettings")
-      .def_readwrite("kp", &ServoSettings::kp)
-      .def_readwrite("kd", &ServoSettings::kd)
-      .def_readwrite("armature", &ServoSettings::armature);
+      .def_readwrite("kp", &ServoSettings::kp, "N m/rad (revolute joints)")
+      .def_readwrite("kd", &ServoSettings::kd, "N m s/rad (revolute joints)")
+      .def_readwrite("armature", &ServoSettings::armature, "kg m^2 (revolute joints)")
+      .def_readwrite("prismatic", &ServoSettings::prismatic,
+                     "the prismatic joints' ServoGains (N/m, N s/m, kg) or None (they use the numbers above); "
+                     "a copy: assign it whole");
   py::class_<GaitDefaults>(m, "GaitDefaults")
       .def_readwrite("period", &GaitDefaults::period)
       .def_readwrite("stride", &GaitDefaults::stride)

@@ -57,7 +57,7 @@ struct Writer {
           << vec(B.axis) << "\"";
       if (std::isfinite(B.lower_limit) && std::isfinite(B.upper_limit))
         out << " range=\"" << num(B.lower_limit) << " " << num(B.upper_limit) << "\"";
-      out << " armature=\"" << num(robot.servo.armature) << "\"/>\n";
+      out << " armature=\"" << num(robot.servo.of(B.joint_type).armature) << "\"/>\n";
     }
     // MuJoCo refuses a moving body without mass: a massless legik body gets a negligible one.
     const double mass = B.mass > 0 ? B.mass : 1e-9;

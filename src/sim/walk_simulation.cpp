@@ -125,7 +125,9 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     torque.controller = settings_.controller;
     torque.gains = settings_.torque_gains;
     torque.friction = settings_.floor_friction >= 0 ? settings_.floor_friction : robot_.friction;
-    torque.joint_armature = robot_.servo.armature;  // the scene's rotor inertia (generateMjcf)
+    // The scene's rotor inertia (generateMjcf): the controller adds one armature to every joint,
+    // the revolute joints'; the prismatic joints' own, when it differs, is added in driveTorques.
+    torque.joint_armature = robot_.servo.armature;
     torque.torque_limits = robot_.torqueLimits(model_);
     torque_controller_ = std::make_unique<LocomotionTorqueController>(model_, feet_, torque);
     controller_ = &torque_controller_->tasks();
@@ -153,6 +155,9 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   substeps_ = static_cast<int>(std::lround(1.0 / (settings_.control_rate * settings_.physics_dt)));
   q_ = Configuration::neutral(model_);
   const int n = model_.jointCount();
+  servo_gains_ = robot_.servo.perJoint(model_);
+  extra_armature_ = servo_gains_.armature.array() - robot_.servo.armature;
+  has_extra_armature_ = (extra_armature_.array() != 0.0).any();
   v_ = Eigen::VectorXd::Zero(model_.velocityCount());
   q_desired_ = robot_.stanceJoints(model_);
   qdot_desired_ = Eigen::VectorXd::Zero(n);
@@ -186,7 +191,7 @@ void WalkSimulation::computeFeedforward(const Eigen::VectorXd& qdot_command) {
   if (settings_.servo_feedforward == ServoFeedforward::Dynamics)
     ff_a_.head(n) = (qdot_command - qdot_desired_) * settings_.control_rate;
   massMatrix(model_, *ff_data_, q_, ff_M_);
-  ff_M_.diagonal().head(n).array() += robot_.servo.armature;  // the scene's rotor inertia
+  ff_M_.diagonal().head(n) += servo_gains_.armature;  // the scene's rotor inertia
   nonlinearEffects(model_, *ff_data_, q_, v_, ff_h_);
   // Mistry et al. 2010 (SPEC §10): the torques of M a + h in the contact-free directions of
   // the stance feet this tick's solve held.
@@ -197,7 +202,8 @@ void WalkSimulation::servo(const Eigen::VectorXd& q_desired, const Eigen::Vector
   const int n = model_.jointCount();
   mujoco_->readConfiguration(q_);
   mujoco_->readVelocity(v_);
-  torque_ = feedforward_ + robot_.servo.kp * (q_desired - q_.joints) + robot_.servo.kd * (qdot_desired - v_.head(n));
+  torque_ = feedforward_ + servo_gains_.kp.cwiseProduct(q_desired - q_.joints) +
+            servo_gains_.kd.cwiseProduct(qdot_desired - v_.head(n));
   send(sample);
 }
 
@@ -207,6 +213,9 @@ void WalkSimulation::driveTorques(const ContactTorques& solution, WalkSample& sa
   // τ from the inverse dynamics, plus a damping of the joints' deviation from the velocity the
   // previous solve planned for now (q̇ + a dt then): it acts only on what the model missed.
   torque_ = solution.tau;
+  // The armature the controller's M lacks (ΔA, diagonal on the joints' rows): M a + h = Sᵀτ + J_cᵀf
+  // with M + ΔA holds for the same a and f and τ + ΔA a, the base rows having no ΔA.
+  if (has_extra_armature_) torque_ += extra_armature_.cwiseProduct(torque_controller_->acceleration().head(n));
   // The knees' barrier (KneeSingularityGuard): inside its margin from the straight leg a knee
   // is pushed back to its branch; elsewhere nothing is added.
   if (knee_guard_) knee_guard_->addTorques(q_.joints, v_.head(n), torque_);

@@ -30,7 +30,8 @@ using bounds::beyond;
 
 struct Reader {
   const std::string& source;
-  [[noreturn]] void fail(const std::string& what) const { throw ModelError(source + ": " + what); }
+  std::string where = "";  // the object read, for a nested one: "'servo': 'prismatic': "
+  [[noreturn]] void fail(const std::string& what) const { throw ModelError(source + ": " + where + what); }
 
   // A number() no larger than `bound` (in `unit`).
   double bounded(const json& j, const char* key, double bound, const char* unit, bool positive = false) const {
@@ -210,6 +211,16 @@ RobotDescription RobotDescription::parse(const std::string& text, const std::str
     d.servo.kp = r.bounded(s, "kp", bounds::max_stiffness, "N·m/rad", true);
     d.servo.kd = r.bounded(s, "kd", bounds::max_damping, "N·m·s/rad");
     d.servo.armature = r.boundedOr(s, "armature", 0.0, bounds::max_armature, "kg·m²");
+    if (s.contains("prismatic")) {
+      const json& p = s.at("prismatic");
+      if (!p.is_object()) r.fail("'servo': 'prismatic' must be {\"kp\": N/m, \"kd\": N·s/m, \"armature\": kg}");
+      const Reader in{path, "'servo': 'prismatic': "};
+      ServoGains g;
+      g.kp = in.bounded(p, "kp", bounds::max_linear_stiffness, "N/m", true);
+      g.kd = in.bounded(p, "kd", bounds::max_linear_damping, "N·s/m");
+      g.armature = in.boundedOr(p, "armature", 0.0, bounds::max_reflected_mass, "kg");
+      d.servo.prismatic = g;
+    }
   }
   if (j.contains("torque_limits")) {
     const json& t = j.at("torque_limits");
@@ -244,6 +255,23 @@ RobotDescription RobotDescription::parse(const std::string& text, const std::str
   if (d.gait.swing_order.empty())
     for (size_t i = 0; i < d.legs.size(); ++i) d.gait.swing_order.push_back(static_cast<int>(d.legs.size() - 1 - i));
   return d;
+}
+
+ServoGains ServoSettings::of(JointType type) const {
+  if (type == JointType::Prismatic && prismatic) return *prismatic;
+  return {kp, kd, armature};
+}
+
+JointServoGains ServoSettings::perJoint(const Model& model) const {
+  const int n = model.jointCount();
+  JointServoGains g{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  for (int j = 0; j < n; ++j) {
+    const ServoGains k = of(model.body(Model::bodyOfJoint(j)).joint_type);
+    g.kp[j] = k.kp;
+    g.kd[j] = k.kd;
+    g.armature[j] = k.armature;
+  }
+  return g;
 }
 
 Model RobotDescription::buildModel() const {

@@ -69,6 +69,7 @@ class MujocoDynamics : public ::testing::TestWithParam<Case> {
     xml = GetParam().mjcf.empty() ? generateMjcf(model, robot) : readFile(kRobots + GetParam().mjcf);
     RobotDescription rigid = robot;
     rigid.servo.armature = 0.0;
+    rigid.servo.prismatic.reset();
     rigid_xml = generateMjcf(model, rigid);
   }
   RobotDescription robot;
@@ -201,7 +202,7 @@ TEST_P(MujocoDynamics, InverseDynamicsMassMatrixAndBiasAgreeAtRandomStates) {
     mj_fullM(ma, full.data(), da->qM);
     mj_armature.convertMassMatrix(full.data(), M_mj);
     Eigen::MatrixXd with_armature = M;
-    with_armature.diagonal().head(n).array() += robot.servo.armature;
+    with_armature.diagonal().head(n) += robot.servo.perJoint(model).armature;  // the hexapod's slides have their own
     EXPECT_LT(relativeError(with_armature, M_mj), kRelTol) << "mj_crb adds armature to qM's joint diagonal";
     EXPECT_GT(relativeError(M, M_mj), 10 * kRelTol) << "the armature scene really has armature";
   }

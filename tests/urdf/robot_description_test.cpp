@@ -102,6 +102,58 @@ TEST(RobotDescription, AbsurdNumbersGiveAClearError) {
   expectError(with([](auto& j) { j["gait"]["swing_order"] = "hr"; }), "'swing_order' must list leg names", load);
 }
 
+// "servo": {..., "prismatic": {...}}: the prismatic joints' own gains (N/m, N·s/m, kg), the
+// revolute joints keep the top-level ones; without the block every joint has the top-level ones.
+TEST(RobotDescription, PrismaticServoBlockGivesTheSlidesTheirOwnGains) {
+  const std::string testbots = std::string(LEGIK_SOURCE_DIR) + "/robots/testbots/";
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(testbots + "hexapod.robot.json"));
+  j["urdf"] = testbots + "hexapod.urdf";
+  j["servo"] = {{"kp", 20.0}, {"kd", 0.5}, {"armature", 0.002}};
+  const RobotDescription plain = RobotDescription::parse(j.dump(), "plain.robot.json");
+  EXPECT_FALSE(plain.servo.prismatic.has_value());
+  j["servo"]["prismatic"] = {{"kp", 1.1e4}, {"kd", 160.0}, {"armature", 0.57}};
+  const RobotDescription slides = RobotDescription::parse(j.dump(), "slides.robot.json");
+  ASSERT_TRUE(slides.servo.prismatic.has_value());
+  EXPECT_EQ(slides.servo.prismatic->kp, 1.1e4);
+  EXPECT_EQ(slides.servo.prismatic->kd, 160.0);
+  EXPECT_EQ(slides.servo.prismatic->armature, 0.57);
+  j["servo"]["prismatic"].erase("armature");
+  EXPECT_EQ(RobotDescription::parse(j.dump(), "no_armature.robot.json").servo.prismatic->armature, 0.0);
+
+  const Model m = slides.buildModel();
+  const JointServoGains with = slides.servo.perJoint(m), without = plain.servo.perJoint(m);
+  ASSERT_EQ(with.kp.size(), m.jointCount());
+  int prismatic = 0;
+  for (int k = 0; k < m.jointCount(); ++k) {
+    const bool slide = m.body(Model::bodyOfJoint(k)).joint_type == JointType::Prismatic;
+    prismatic += slide;
+    EXPECT_EQ(with.kp[k], slide ? 1.1e4 : 20.0) << m.jointName(k);
+    EXPECT_EQ(with.kd[k], slide ? 160.0 : 0.5) << m.jointName(k);
+    EXPECT_EQ(with.armature[k], slide ? 0.57 : 0.002) << m.jointName(k);
+    EXPECT_EQ(without.kp[k], 20.0) << m.jointName(k);
+    EXPECT_EQ(without.kd[k], 0.5) << m.jointName(k);
+    EXPECT_EQ(without.armature[k], 0.002) << m.jointName(k);
+  }
+  EXPECT_EQ(prismatic, 2);  // leg1_slide, leg4_slide
+}
+
+TEST(RobotDescription, BadPrismaticServoGivesAClearError) {
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = 1000; }), "'servo': 'prismatic' must be {\"kp\"", load);
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = {{"kd", 1.0}}; }), "'servo': 'prismatic': missing field 'kp'", load);
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = {{"kp", 1000.0}}; }), "'servo': 'prismatic': missing field 'kd'",
+              load);
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = {{"kp", 0.0}, {"kd", 1.0}}; }),
+              "'servo': 'prismatic': field 'kp' must be a finite positive number", load);
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = {{"kp", 1000.0}, {"kd", -1.0}}; }),
+              "'servo': 'prismatic': field 'kd' must be a finite non-negative number", load);
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = {{"kp", 1e300}, {"kd", 1.0}}; }),
+              "'servo': 'prismatic': field 'kp' 1e+300 N/m is beyond the 1e+13 N/m", load);
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = {{"kp", 1000.0}, {"kd", 1e300}}; }),
+              "'servo': 'prismatic': field 'kd' 1e+300 N·s/m is beyond the 1e+13 N·s/m", load);
+  expectError(with([](auto& j) { j["servo"]["prismatic"] = {{"kp", 1000.0}, {"kd", 1.0}, {"armature", 1e300}}; }),
+              "'servo': 'prismatic': field 'armature' 1e+300 kg is beyond the 1e+06 kg", load);
+}
+
 TEST(RobotDescription, ParsesTextAsLoadReadsTheFile) {
   std::ifstream in(kDir + "littledog.robot.json");
   std::stringstream text;

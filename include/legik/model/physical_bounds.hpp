@@ -38,6 +38,11 @@ inline constexpr double max_effort = 1e10;
 inline constexpr double max_stiffness = max_effort / 1e-3;  // N·m/rad, 1e13
 inline constexpr double max_damping = max_effort / 1e-3;    // N·m·s/rad, 1e13
 inline constexpr double max_armature = max_inertia;         // kg·m²
+// The same for a prismatic joint: 1 mm and 1 mm/s to the largest force; the largest reflected
+// mass is the largest mass.
+inline constexpr double max_linear_stiffness = max_effort / 1e-3;  // N/m, 1e13
+inline constexpr double max_linear_damping = max_effort / 1e-3;    // N·s/m, 1e13
+inline constexpr double max_reflected_mass = max_mass;             // kg
 
 // Coulomb friction coefficient: rubber on rough rock is ~1–2; no pair of materials reaches 10.
 inline constexpr double max_friction = 10.0;

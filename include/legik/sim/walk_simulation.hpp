@@ -130,6 +130,11 @@ class WalkSimulation {
   Eigen::VectorXd v_, q_desired_, qdot_desired_, torque_, torque_limit_, forces_;
   JointLimits joint_limits_;                      // the model's, when settings_.joint_limits
   Eigen::VectorXd joint_lower_, joint_upper_;     // this tick's bounds on q̇ (servo) or a (torque)
+  JointServoGains servo_gains_;  // the description's servo per joint (ServoSettings::perJoint)
+  // Torque mode: each joint's armature beyond the one the torque controller adds to all (the
+  // revolute joints'): nonzero on prismatic joints with an armature of their own.
+  Eigen::VectorXd extra_armature_;
+  bool has_extra_armature_ = false;
   // Servo feed-forward: its torques (zero when off and while settling) and workspace.
   Eigen::VectorXd feedforward_, ff_h_, ff_a_;
   Eigen::MatrixXd ff_M_;

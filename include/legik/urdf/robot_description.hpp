@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,10 +50,33 @@ struct LegDescription {
   std::vector<Eigen::Vector3d> solePointsInFootFrame() const;
 };
 
+// One joint kind's servo: τ = kp (q* − q) + kd (q̇* − q̇), and the armature (the motor's reflected
+// inertia) added to the joint's diagonal entry of M in simulation.
+struct ServoGains {
+  double kp = 0.0;
+  double kd = 0.0;
+  double armature = 0.0;
+};
+
+// Each joint's servo gains in the model's joint order (ServoSettings::perJoint).
+struct JointServoGains {
+  Eigen::VectorXd kp, kd, armature;  // n each
+};
+
+// In the file: "servo": {"kp", "kd", "armature", "prismatic": {"kp", "kd", "armature"}}. The
+// top-level numbers are the revolute joints'; the optional "prismatic" block is the prismatic
+// joints' in N/m, N·s/m and kg (its armature optional, 0 by default, as the top-level one).
+// Without the block a prismatic joint reads the top-level numbers in those units.
 struct ServoSettings {
   double kp = 10.0;        // N·m/rad
   double kd = 0.3;         // N·m·s/rad
   double armature = 0.0;   // kg·m², reflected rotor inertia added to each joint in simulation
+  std::optional<ServoGains> prismatic;  // N/m, N·s/m, kg
+
+  // The gains of a joint of that kind.
+  ServoGains of(JointType type) const;
+  // of() for every joint of `model`, in its joint order (computed once, before a walk).
+  JointServoGains perJoint(const Model& model) const;
 };
 
 struct GaitDefaults {
