@@ -56,7 +56,9 @@ void requireFiniteReport(const legik::urdf::DescribedRobot& r) {
   requireFinite(r.gait_scale, "the gait scale");
   requireFinite(r.torque_fill, "the torque fill");
   const legik::urdf::DescribedServo& s = r.servo;
-  for (double x : {s.weight_share, s.sag, s.min_inertia, s.omega_dt, s.zeta_min, s.zeta_max}) requireFinite(x, "a servo figure");
+  for (double x : {s.weight_share, s.sag, s.min_inertia, s.omega_dt, s.zeta_min, s.zeta_max, s.leg_sag_max}) requireFinite(x, "a servo figure");
+  const legik::urdf::DescribedGains& p = s.prismatic;
+  for (double x : {p.sag, p.min_inertia, p.omega_dt, p.zeta_min, p.zeta_max}) requireFinite(x, "a prismatic servo figure");
   for (const legik::urdf::DescribedLeg& leg : r.legs) {
     for (double x : {leg.foot_radius, leg.knee_straight, leg.length, leg.stance_error, leg.vertical_compliance})
       requireFinite(x, "leg '" + leg.name + "': a figure");
@@ -78,6 +80,10 @@ void requireSameDescription(const legik::RobotDescription& a, const legik::Robot
   }
   if (a.servo.kp != b.servo.kp || a.servo.kd != b.servo.kd || a.servo.armature != b.servo.armature)
     broken("the servo read back differs from the one described");
+  if (a.servo.prismatic.has_value() != b.servo.prismatic.has_value() ||
+      (a.servo.prismatic && (a.servo.prismatic->kp != b.servo.prismatic->kp || a.servo.prismatic->kd != b.servo.prismatic->kd ||
+                             a.servo.prismatic->armature != b.servo.prismatic->armature)))
+    broken("the prismatic servo read back differs from the one described");
   if (a.gait.period != b.gait.period || a.gait.stride != b.gait.stride || a.gait.lift != b.gait.lift ||
       a.gait.margin != b.gait.margin || a.gait.swing_order != b.gait.swing_order)
     broken("the gait read back differs from the one described");

@@ -29,11 +29,18 @@ void bindDescribe(py::module_& m) {
       .def_readonly("hip", &DescribedLeg::hip)
       .def_readonly("foot_target", &DescribedLeg::foot_target)
       .def_readonly("stance_error", &DescribedLeg::stance_error)
-      .def_readonly("vertical_compliance", &DescribedLeg::vertical_compliance);
+      .def_readonly("vertical_compliance", &DescribedLeg::vertical_compliance)
+      .def_readonly("prismatic_compliance", &DescribedLeg::prismatic_compliance);
   py::class_<OtherChain>(m, "OtherChain", "a chain that is not a leg (its tip is too high)")
       .def_readonly("joints", &OtherChain::joints)
       .def_readonly("tip", &OtherChain::tip)
       .def_readonly("depth", &OtherChain::depth);
+  py::class_<urdf::DescribedGains>(m, "DescribedGains", "the servo rule's numbers for one joint kind")
+      .def_readonly("sag", &urdf::DescribedGains::sag)
+      .def_readonly("min_inertia", &urdf::DescribedGains::min_inertia)
+      .def_readonly("omega_dt", &urdf::DescribedGains::omega_dt)
+      .def_readonly("zeta_min", &urdf::DescribedGains::zeta_min)
+      .def_readonly("zeta_max", &urdf::DescribedGains::zeta_max);
   py::class_<DescribedServo>(m, "DescribedServo", "the servo rule's numbers")
       .def_readonly("weight_share", &DescribedServo::weight_share)
       .def_readonly("sag", &DescribedServo::sag)
@@ -41,7 +48,9 @@ void bindDescribe(py::module_& m) {
       .def_readonly("omega_dt", &DescribedServo::omega_dt)
       .def_readonly("zeta_min", &DescribedServo::zeta_min)
       .def_readonly("zeta_max", &DescribedServo::zeta_max)
-      .def_readonly("prismatic_joints", &DescribedServo::prismatic_joints);
+      .def_readonly("prismatic_joints", &DescribedServo::prismatic_joints)
+      .def_readonly("prismatic", &DescribedServo::prismatic)
+      .def_readonly("leg_sag_max", &DescribedServo::leg_sag_max);
   py::class_<DescribedRobot>(m, "DescribedRobot",
                              "what `legik describe` inferred from a URDF: .description (a RobotDescription), the legs, "
                              "the rules' numbers and .unknowns; str() is the command's report")

@@ -84,6 +84,17 @@ std::string describeReport(const DescribedRobot& r) {
               d.servo.armature, s.min_inertia, s.omega_dt, 1 / rules::control_period, rules::max_omega_dt);
   appendf(out, "       kd %.4g N·m·s/rad: damping ratio %.2g on that mode, %.2g to %.2g on the joints\n", d.servo.kd, rules::damping_ratio,
               s.zeta_min, s.zeta_max);
+  if (d.servo.prismatic) {
+    const ServoGains& g = *d.servo.prismatic;
+    const DescribedGains& p = s.prismatic;
+    appendf(out, "servo, prismatic joints (the same rules on the slides alone): kp %.4g N/m: a stance leg's slides under %.4g N "
+                "sag %.3g mm (rule: <= %.3g mm); a leg with both kinds sags at most %.3g mm\n",
+                g.kp, s.weight_share, 1e3 * p.sag, 1e3 * rules::max_static_sag, 1e3 * s.leg_sag_max);
+    appendf(out, "       armature %.4g kg: the stiffest slide mode (%.3g kg without it) has omega·dt = %.3g (rule: <= %.2g)\n",
+                g.armature, p.min_inertia, p.omega_dt, rules::max_omega_dt);
+    appendf(out, "       kd %.4g N·s/m: damping ratio %.2g on that mode, %.2g to %.2g on the slides\n", g.kd, rules::damping_ratio,
+                p.zeta_min, p.zeta_max);
+  }
   appendf(out, "torque limits: the URDF's efforts%s\n", r.torque_filled.empty() ? "" : ", and the rule's for the joints without one (below)");
   std::string order;
   for (int leg : d.gait.swing_order) order += (order.empty() ? "" : ", ") + d.legs[leg].name;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "describe_steps.hpp"
 #include "legik/error.hpp"
@@ -47,49 +48,26 @@ bool revolute(const Model& model, int j) { return model.body(Model::bodyOfJoint(
 
 }  // namespace
 
-ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const Eigen::VectorXd& stance, DescribedServo& report,
-                         const std::string& source) {
-  const int n = model.jointCount();
-  Configuration q = Configuration::neutral(model);
-  q.joints = stance;
-  Data data(model);
-  forwardKinematics(model, data, q);
+namespace {
 
-  // Static sag: a stance foot carrying f = M g / (legs − 1) upward deflects the joints by
-  // δq = Jᵀf / kp, which moves the foot by J δq: vertically f |J_zᵀ|² / kp (the revolute
-  // joints; a prismatic joint's kp is in N/m and is reported instead).
-  report.weight_share = weightShare(model, static_cast<int>(legs.size()));
-  Matrix3X J(3, model.velocityCount());
-  double compliance = 0.0;
-  for (FoundLeg& leg : legs) {
-    pointJacobian(model, data, leg.foot_body, pointPosition(data, leg.foot_body, leg.foot_point), J);
-    double c = 0.0;
-    for (int j : leg.joints)
-      if (revolute(model, j)) c += J(2, j) * J(2, j);
-    leg.report.vertical_compliance = c;
-    compliance = std::max(compliance, c);
-  }
-  ServoSettings servo;
-  servo.kp = roundUp(report.weight_share * compliance / rules::max_static_sag, 3);
-  // The model's mass is positive (ModelBuilder), so only the joints can make the rule give 0.
-  if (!(servo.kp > 0))
-    throw ModelError(source + ": the servo rule gives no stiffness: no revolute joint of a leg moves its foot vertically at the stance");
-  report.sag = report.weight_share * compliance / servo.kp;
-
-  // The joint-space inertia with the base held (a stance leg's body stays put), revolute joints.
-  Eigen::MatrixXd M(model.velocityCount(), model.velocityCount());
-  massMatrix(model, data, q, M);
-  std::vector<int> rev;
-  for (int j = 0; j < n; ++j)
-    if (revolute(model, j)) rev.push_back(j);
-    else report.prismatic_joints.push_back(model.jointName(j));
-  Eigen::MatrixXd Mr(rev.size(), rev.size());
-  for (size_t a = 0; a < rev.size(); ++a)
-    for (size_t b = 0; b < rev.size(); ++b) Mr(a, b) = M(rev[a], rev[b]);
-  report.min_inertia = rev.empty() ? 0.0 : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mr, Eigen::EigenvaluesOnly).eigenvalues()[0];
-
-  // Armature: the stiffest mode's ω = √(kp / (I_min + a)) kept to ω·dt ≤ max_omega_dt, i.e.
-  // a ≥ kp (dt / bound)² − I_min. kd: damping ratio ζ on that mode, kd = 2ζ √(kp (I_min + a)).
+// One joint kind's gains by the rules (describe_rules), for the stiffest leg's vertical
+// compliance `compliance` (Σ J_z² over that kind's joints) and the joint-space inertia M with the
+// base held, restricted to `joints` (that kind's):
+//  - kp: a stance foot carrying f = M g / (legs − 1) upward deflects the joints by δq = Jᵀf / kp,
+//    which moves it vertically by f · compliance / kp ≤ max_static_sag;
+//  - armature: the stiffest mode's ω = √(kp / (I_min + a)) kept to ω·dt ≤ max_omega_dt, i.e.
+//    a ≥ kp (dt / bound)² − I_min, I_min the smallest eigenvalue of M on `joints`;
+//  - kd: damping ratio ζ on that mode, kd = 2ζ √(kp (I_min + a)).
+// Revolute joints: N·m/rad, kg·m²; prismatic: N/m, kg.
+ServoGains kindGains(const Eigen::MatrixXd& M, const std::vector<int>& joints, double weight_share, double compliance,
+                     DescribedGains& report) {
+  ServoGains servo;
+  servo.kp = roundUp(weight_share * compliance / rules::max_static_sag, 3);
+  report.sag = servo.kp > 0 ? weight_share * compliance / servo.kp : 0.0;
+  Eigen::MatrixXd Mk(joints.size(), joints.size());
+  for (size_t a = 0; a < joints.size(); ++a)
+    for (size_t b = 0; b < joints.size(); ++b) Mk(a, b) = M(joints[a], joints[b]);
+  report.min_inertia = joints.empty() ? 0.0 : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mk, Eigen::EigenvaluesOnly).eigenvalues()[0];
   const double dt = rules::control_period;
   const double needed = servo.kp * std::pow(dt / rules::max_omega_dt, 2) - report.min_inertia;
   servo.armature = needed > 0 ? roundUp(needed, 3) : 0.0;
@@ -98,10 +76,73 @@ ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const 
   report.omega_dt = std::sqrt(servo.kp / stiffest) * dt;
   report.zeta_min = std::numeric_limits<double>::infinity();
   report.zeta_max = 0.0;
-  for (int j : rev) {
+  for (int j : joints) {
     const double zeta = servo.kd / (2 * std::sqrt(servo.kp * (M(j, j) + servo.armature)));
     report.zeta_min = std::min(report.zeta_min, zeta);
     report.zeta_max = std::max(report.zeta_max, zeta);
+  }
+  return servo;
+}
+
+}  // namespace
+
+ServoSettings servoGains(const Model& model, std::vector<FoundLeg>& legs, const Eigen::VectorXd& stance, DescribedServo& report,
+                         const std::string& source) {
+  const int n = model.jointCount();
+  Configuration q = Configuration::neutral(model);
+  q.joints = stance;
+  Data data(model);
+  forwardKinematics(model, data, q);
+
+  // Each leg's vertical compliance per joint kind, |J_zᵀ|² over its revolute (m²) and over its
+  // prismatic joints (dimensionless); the stiffest leg of each kind sets that kind's kp.
+  report.weight_share = weightShare(model, static_cast<int>(legs.size()));
+  Matrix3X J(3, model.velocityCount());
+  double compliance = 0.0, slide_compliance = 0.0;
+  for (FoundLeg& leg : legs) {
+    pointJacobian(model, data, leg.foot_body, pointPosition(data, leg.foot_body, leg.foot_point), J);
+    double c = 0.0, cp = 0.0;
+    for (int j : leg.joints)
+      (revolute(model, j) ? c : cp) += J(2, j) * J(2, j);
+    leg.report.vertical_compliance = c;
+    leg.report.prismatic_compliance = cp;
+    compliance = std::max(compliance, c);
+    slide_compliance = std::max(slide_compliance, cp);
+  }
+
+  // The joint-space inertia with the base held (a stance leg's body stays put).
+  Eigen::MatrixXd M(model.velocityCount(), model.velocityCount());
+  massMatrix(model, data, q, M);
+  std::vector<int> rev, slides;
+  for (int j = 0; j < n; ++j)
+    if (revolute(model, j)) rev.push_back(j);
+    else {
+      slides.push_back(j);
+      report.prismatic_joints.push_back(model.jointName(j));
+    }
+  DescribedGains revolute_report;
+  const ServoGains g = kindGains(M, rev, report.weight_share, compliance, revolute_report);
+  // The model's mass is positive (ModelBuilder), so only the joints can make the rule give 0.
+  if (!(g.kp > 0))
+    throw ModelError(source + ": the servo rule gives no stiffness: no revolute joint of a leg moves its foot vertically at the stance");
+  report.sag = revolute_report.sag;
+  report.min_inertia = revolute_report.min_inertia;
+  report.omega_dt = revolute_report.omega_dt;
+  report.zeta_min = revolute_report.zeta_min;
+  report.zeta_max = revolute_report.zeta_max;
+  ServoSettings servo;
+  servo.kp = g.kp;
+  servo.kd = g.kd;
+  servo.armature = g.armature;
+  // The same rules on the slides, in N/m and kg, when a slide moves a foot vertically; a leg with
+  // both kinds then sags by the sum of the two (each within the rule's bound).
+  if (slide_compliance > 0) {
+    servo.prismatic = kindGains(M, slides, report.weight_share, slide_compliance, report.prismatic);
+    for (const FoundLeg& leg : legs)
+      report.leg_sag_max = std::max(report.leg_sag_max, report.weight_share * (leg.report.vertical_compliance / servo.kp +
+                                                                               leg.report.prismatic_compliance / servo.prismatic->kp));
+  } else {
+    report.leg_sag_max = report.sag;
   }
   return servo;
 }

@@ -115,9 +115,9 @@ DescribedRobot describeRobot(UrdfFile file, const std::string& urdf_path) {
                            " N·m (N for a prismatic joint) in 'torque_limits', the weight share times the leg length");
   quoted.clear();
   for (const std::string& joint : out.servo.prismatic_joints) quoted.push_back("'" + joint + "'");
-  if (!quoted.empty())
-    out.unknowns.push_back("prismatic joints " + joined(quoted) + ": the one kp acts on them in N/m, a sag of " +
-                           format("%.3g mm", 1e3 * out.servo.weight_share / d.servo.kp) + " under the weight share: check them");
+  if (!quoted.empty() && !d.servo.prismatic)
+    out.unknowns.push_back("prismatic joints " + joined(quoted) + ": none moves a foot vertically, so the servo rule gives them no "
+                           "stiffness and they read the revolute kp in N/m: check them");
   out.unknowns.push_back("ground friction: not in a URDF, 1.0 written");
   return out;
 }
@@ -156,6 +156,8 @@ std::string descriptionJson(const DescribedRobot& robot, const std::string& desc
   for (const std::string& joint : robot.joint_order) stance[joint] = d.stance.at(joint);
   j["stance"] = stance;
   j["servo"] = {{"kp", d.servo.kp}, {"kd", d.servo.kd}, {"armature", d.servo.armature}};
+  if (d.servo.prismatic)
+    j["servo"]["prismatic"] = {{"kp", d.servo.prismatic->kp}, {"kd", d.servo.prismatic->kd}, {"armature", d.servo.prismatic->armature}};
   if (!d.torque_limits.empty()) {
     nlohmann::ordered_json limits;
     for (const std::string& joint : robot.joint_order)

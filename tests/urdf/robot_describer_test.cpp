@@ -165,6 +165,31 @@ TEST(RobotDescriber, HexapodHasSixLegsAndItsDescriptionLoads) {
   for (int leg : d.gait.swing_order) order.push_back(d.legs[leg].name);
   EXPECT_EQ(order, (std::vector<std::string>{"leg3", "leg4", "leg5", "leg2", "leg1", "leg0"}));
   EXPECT_EQ(r.servo.prismatic_joints, (std::vector<std::string>{"leg1_slide", "leg4_slide"}));
+  // The slides' own gains (the rule: tests/urdf/described_gains_test.cpp) are written, read back
+  // value for value, and reported with their units and the rule.
+  ASSERT_TRUE(r.description.servo.prismatic.has_value());
+  ASSERT_TRUE(d.servo.prismatic.has_value());
+  EXPECT_EQ(d.servo.prismatic->kp, r.description.servo.prismatic->kp);
+  EXPECT_EQ(d.servo.prismatic->kd, r.description.servo.prismatic->kd);
+  EXPECT_EQ(d.servo.prismatic->armature, r.description.servo.prismatic->armature);
+  const std::string report = urdf::describeReport(r);
+  char line[96];
+  std::snprintf(line, sizeof line, "servo, prismatic joints (the same rules on the slides alone): kp %.4g N/m",
+                r.description.servo.prismatic->kp);
+  EXPECT_NE(report.find(line), std::string::npos) << report;
+  EXPECT_EQ(report.find("the one kp"), std::string::npos) << report;
+  // A leg with a slide sags by both kinds' share, each within the rule's 1 mm.
+  EXPECT_GT(r.servo.leg_sag_max, r.servo.sag);
+  EXPECT_LE(r.servo.leg_sag_max, 2 * rules::max_static_sag * (1 + 1e-9));
+}
+
+// A robot without prismatic joints has no "prismatic" block: its description is as before.
+TEST(RobotDescriber, RevoluteRobotWritesNoPrismaticServo) {
+  const urdf::DescribedRobot r = urdf::describeRobot(kLittleDog);
+  EXPECT_FALSE(r.description.servo.prismatic.has_value());
+  const nlohmann::json j = nlohmann::json::parse(urdf::descriptionJson(r, testing::scratchPath("dog.robot.json").string()));
+  EXPECT_FALSE(j["servo"].contains("prismatic"));
+  EXPECT_EQ(r.servo.leg_sag_max, r.servo.sag);
 }
 
 // The file as written: its "urdf" is relative to the file's folder, and it reads back as the

@@ -42,7 +42,8 @@ inline constexpr double limit_margin_travel = 0.005; // m
 // times the room of the other; otherwise the knee is put behind the hip-foot line.
 inline constexpr double one_sided_room_ratio = 1.5;
 // Servo: kp so that a stance leg under its share of the weight, M g / (legs − 1) (one leg in
-// swing), sags at most this much (m) at the stance, joint deflections δq = Jᵀf / kp.
+// swing), sags at most this much (m) at the stance, joint deflections δq = Jᵀf / kp. Applied to
+// the revolute and to the prismatic joints separately (each kind its own kp, kd and armature).
 inline constexpr double max_static_sag = 1e-3;
 // The control period of the servo (the walk's 500 Hz) and the bound on ω·dt, ω = √(kp / I)
 // for the stiffest joint mode (I the smallest eigenvalue of the base-fixed joint-space inertia
@@ -84,6 +85,7 @@ struct DescribedLeg {
   Eigen::Vector3d foot_target = Eigen::Vector3d::Zero();  // base frame
   double stance_error = 0.0;        // m, |foot − target| at the written (rounded) stance
   double vertical_compliance = 0.0; // m²: |J_zᵀ|² over the revolute joints, sag = f·this/kp
+  double prismatic_compliance = 0.0;  // |J_zᵀ|² over the prismatic joints, sag = f·this/kp_prismatic
 };
 
 // A chain that is not a leg (its tip is too high), left at its zero pose.
@@ -93,13 +95,25 @@ struct OtherChain {
   double depth = 0.0;   // m below the base at the zero pose (negative: above)
 };
 
+// The servo rule's figures for one joint kind (the prismatic joints': DescribedServo::prismatic).
+struct DescribedGains {
+  double sag = 0.0;          // m, the largest leg's static sag from this kind's joints at its kp
+  double min_inertia = 0.0;  // smallest eigenvalue of these joints' inertia, no armature (kg for slides)
+  double omega_dt = 0.0;     // √(kp / (min_inertia + armature)) · control_period
+  double zeta_min = 0.0, zeta_max = 0.0;  // kd / (2 √(kp (M_jj + armature))) over these joints
+};
+
 struct DescribedServo {
   double weight_share = 0.0;    // N, M g / (legs − 1)
-  double sag = 0.0;             // m, the largest leg's static sag at kp
+  double sag = 0.0;             // m, the largest leg's static sag at kp (its revolute joints)
   double min_inertia = 0.0;     // kg·m², smallest eigenvalue of the revolute joints' inertia, no armature
   double omega_dt = 0.0;        // √(kp / (min_inertia + armature)) · control_period
   double zeta_min = 0.0, zeta_max = 0.0;  // kd / (2 √(kp (M_jj + armature))) over the revolute joints
-  std::vector<std::string> prismatic_joints;  // the one kp acts on them in N/m
+  std::vector<std::string> prismatic_joints;
+  // The same rules applied to the prismatic joints (description.servo.prismatic, N/m and kg),
+  // when one of them moves a foot vertically; zeros otherwise (they then read kp in N/m).
+  DescribedGains prismatic;
+  double leg_sag_max = 0.0;     // m, the largest leg's sag from both kinds together
 };
 
 struct DescribedRobot {
