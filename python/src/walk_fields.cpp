@@ -176,6 +176,7 @@ const std::vector<SettingField>& settingFields() {
       setting("rolling_contact", &WalkSettings::rolling_contact),
       choice("joint_limits", &WalkSettings::joint_limits, &sim::toString, &sim::parseJointLimitMode),
       setting("joint_limit_brake", &WalkSettings::joint_limit_brake),
+      setting("knee_branch", &WalkSettings::knee_branch),
       setting("duration", &WalkSettings::duration),
       setting("physics_dt", &WalkSettings::physics_dt),
       setting("control_rate", &WalkSettings::control_rate),

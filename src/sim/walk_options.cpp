@@ -48,6 +48,9 @@ const std::vector<WalkOption>& walkOptions() {
                        "Torque mode: seconds over which a foot's load is ramped in after touch-down and out before lift-off (0: minimum-norm torques)"));
     t.push_back(option("knee_guard", &O::knee_guard,
                        "Torque mode: margin [rad] from the straight knee inside which a barrier keeps each knee on its branch (0: off; default 0.2)"));
+    t.push_back(option("knee_branch", &O::knee_branch,
+                       "Keep each knee this far [rad] from its straight angle, on its stance branch, by a joint limit the "
+                       "solve holds (0: off, the default; with --knee-guard 0 it replaces the barrier)"));
     t.push_back(option("joint_damping", &O::joint_damping,
                        "Torque mode: joint damping around the planned velocity [N m s/rad] (default: the walk's)"));
     t.push_back(option("lambda", &O::lambda, "Damping λ of methods 2 and 3", true));
@@ -169,6 +172,7 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
   if (o.joint_damping) s.torque_joint_damping = *o.joint_damping;
   if (o.load_ramp) s.torque_load_ramp = *o.load_ramp;
   if (o.knee_guard) s.torque_knee_guard.margin = *o.knee_guard;
+  if (o.knee_branch) s.knee_branch = *o.knee_branch;
   s.controller.lambda = o.lambda;
   s.controller.lambda_max = o.lambda_max;
   s.controller.epsilon = o.epsilon;

@@ -122,6 +122,8 @@ void WalkSettings::validate() const {
       throw InvalidArgument("walk: the knee guard's margin, stiffness and damping must be finite and >= 0, got " +
                             std::to_string(torque_knee_guard.margin) + ", " + std::to_string(torque_knee_guard.stiffness) +
                             ", " + std::to_string(torque_knee_guard.damping));
+  if (!std::isfinite(knee_branch) || knee_branch < 0 || knee_branch >= 3.14159)
+    throw InvalidArgument("walk: the knee branch margin must be in [0, pi) rad, got " + std::to_string(knee_branch));
   if (!std::isfinite(joint_limit_brake) || joint_limit_brake <= 0)
     throw InvalidArgument("walk: the joint-limit braking acceleration must be finite and > 0, got " +
                           std::to_string(joint_limit_brake));

@@ -164,7 +164,21 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   torque_ = Eigen::VectorXd::Zero(n);
   torque_limit_ = robot_.torqueLimits(model_);
   joint_limits_ = JointLimits::of(model_);
-  if (settings_.joint_limits != JointLimitMode::PositionAndVelocity) joint_limits_.velocity.setConstant(std::numeric_limits<double>::infinity());
+  const double inf = std::numeric_limits<double>::infinity();
+  if (settings_.joint_limits == JointLimitMode::Off) {
+    joint_limits_.lower.setConstant(-inf);
+    joint_limits_.upper.setConstant(inf);
+  }
+  if (settings_.joint_limits != JointLimitMode::PositionAndVelocity) joint_limits_.velocity.setConstant(inf);
+  if (settings_.knee_branch > 0) {
+    if (!std::all_of(knees_.begin(), knees_.end(), [](int k) { return k >= 0; }))
+      throw InvalidArgument("walk: a knee branch limit needs every leg's knee_joint in " + robot_.source);
+    KneeGuardSettings branch;
+    branch.margin = settings_.knee_branch;
+    KneeSingularityGuard(model_, knees_, feet_, robot_.stanceJoints(model_), branch)
+        .narrowToBranches(settings_.knee_branch, robot_.stanceJoints(model_), joint_limits_);
+  }
+  hold_joint_limits_ = settings_.joint_limits != JointLimitMode::Off || settings_.knee_branch > 0;
   joint_lower_ = Eigen::VectorXd::Zero(n);
   joint_upper_ = Eigen::VectorXd::Zero(n);
   forces_ = Eigen::VectorXd::Zero(legs_);
@@ -512,7 +526,7 @@ bool WalkSimulation::tick() {
   WalkSample& s = log_.back();
   s.lift_off = lift_off;
   if (torque_controller_) {
-    if (settings_.joint_limits != JointLimitMode::Off) {
+    if (hold_joint_limits_) {
       // Accelerations from which every joint can still stop at its limit (joint_bounds.hpp).
       jointAccelerationBounds(joint_limits_, q_.joints, v_.head(model_.jointCount()), dt, settings_.joint_limit_brake,
                               joint_lower_, joint_upper_);
@@ -534,7 +548,7 @@ bool WalkSimulation::tick() {
     s.forces_feasible = solution->all_pushing && solution->all_in_cone;
     driveTorques(*solution, s);
   } else {
-    if (settings_.joint_limits != JointLimitMode::Off) {
+    if (hold_joint_limits_) {
       // The rates that keep the integrated command q* inside the joints' ranges (joint_bounds.hpp).
       jointVelocityBounds(joint_limits_, q_desired_, dt, joint_lower_, joint_upper_);
       controller_->setJointBounds(joint_lower_, joint_upper_);

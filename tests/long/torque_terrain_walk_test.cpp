@@ -53,5 +53,29 @@ INSTANTIATE_TEST_SUITE_P(Boards, TorqueTerrainWalk,
                                   (info.param.rolling_contact ? "" : "_centre");
                          });
 
+// The knees' branch held as a joint limit in the solve instead of the barrier (issue 20, item
+// 4): with neither, method 1 falls off the barrier board (23.4 s, docs/joint-limits.md: its hind
+// knee flips); with the branch limit alone it crosses, as with the barrier.
+TEST(TorqueTerrainWalk, TheKneeBranchAsAJointLimitReplacesTheBarrier) {
+  const RobotDescription robot = RobotDescription::load(kLittleDog);
+  const Board board = makeBoard("barrier", 1);
+  const auto walk = [&](double branch) {
+    WalkSettings settings = WalkSettings::forRobot(robot);
+    settings.controller.method = BalanceMethod::Method1;
+    settings.control = ControlMode::Torque;
+    settings.torque_knee_guard.margin = 0.0;
+    settings.knee_branch = branch;
+    settings.terrain = std::make_shared<const HeightMap>(board.map);
+    settings.gait.cycles = static_cast<int>(std::ceil(board.length / settings.gait.stride - 1e-9));
+    return WalkSimulation(robot, settings).run();
+  };
+  const WalkMetrics without = walk(0.0);
+  EXPECT_TRUE(without.fell) << "the control: nothing keeps the knees on their branch";
+  const WalkMetrics with = walk(0.1);
+  EXPECT_FALSE(with.fell) << with.end;
+  EXPECT_GE(with.distance, 0.9 * board.length);
+  EXPECT_GT(with.joint_limit_share, 0.0);  // the limit was held
+}
+
 }  // namespace
 }  // namespace legik::sim

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -183,6 +184,42 @@ TEST(KneeSingularityGuard, BadInputIsRefusedInOneLine) {
   const KneeSingularityGuard guard(d.model, d.knees, d.feet_list, d.stance);
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(3);
   EXPECT_THROW(guard.addTorques(d.stance, d.stance, tau), InvalidArgument);
+}
+
+// The branch as a joint limit: each knee's range narrowed to its side of the straight angle
+// (LittleDog's literal one, atan2(0.0265, 0.0985)), the margin away; the other joints untouched.
+TEST(KneeSingularityGuard, BranchLimitsAreTheStraightAngleMovedByTheMarginOntoTheBranch) {
+  const Dog& d = dog();
+  const KneeSingularityGuard guard(d.model, d.knees, d.feet_list, d.stance);
+  const JointLimits urdf = JointLimits::of(d.model);
+  JointLimits limits = urdf;
+  guard.narrowToBranches(0.1, d.stance, limits);
+  const double literal = std::atan2(0.0265, 0.0985);
+  for (int leg = 0; leg < 4; ++leg) {
+    const int k = d.knees[leg];
+    if (leg < 2) {  // front knees bend negative: the upper end moves to −θ* − 0.1
+      EXPECT_NEAR(limits.upper[k], -literal - 0.1, 1e-12) << "leg " << leg;
+      EXPECT_EQ(limits.lower[k], urdf.lower[k]);
+    } else {
+      EXPECT_NEAR(limits.lower[k], literal + 0.1, 1e-12) << "leg " << leg;
+      EXPECT_EQ(limits.upper[k], urdf.upper[k]);
+    }
+    EXPECT_GT(d.stance[k], limits.lower[k]);  // the stance keeps room inside
+    EXPECT_LT(d.stance[k], limits.upper[k]);
+  }
+  for (int j = 0; j < urdf.size(); ++j) {
+    if (std::find(d.knees.begin(), d.knees.end(), j) != d.knees.end()) continue;
+    EXPECT_EQ(limits.lower[j], urdf.lower[j]);
+    EXPECT_EQ(limits.upper[j], urdf.upper[j]);
+  }
+  EXPECT_THROW(guard.narrowToBranches(0.0, d.stance, limits), InvalidArgument);
+  // A margin wider than the stance's own clearance (1.55 − θ*) leaves the stance no room.
+  try {
+    guard.narrowToBranches(1.5, d.stance, limits);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("fl_knee"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

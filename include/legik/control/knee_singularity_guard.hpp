@@ -27,8 +27,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
+#include "legik/ik/joint_bounds.hpp"
 #include "legik/model/model.hpp"
 
 namespace legik {
@@ -71,6 +73,14 @@ class KneeSingularityGuard {
   double clearance(int leg, const Eigen::Ref<const Eigen::VectorXd>& joints) const;
   const KneeGuardSettings& settings() const { return settings_; }
 
+  // The branch as a joint limit instead of a barrier (issue 20, item 4): each knee's range in
+  // `limits` narrowed to its branch, `margin` rad from θ* (lower = θ* + margin for β = +1, upper
+  // = θ* − margin for β = −1), for the solve to hold above every task (joint_bounds.hpp). The
+  // torques of addTorques are then not needed. Throws InvalidArgument for a margin that is not
+  // in (0, π), limits not sized for the model, or a reference knee closer than `margin` to θ*.
+  void narrowToBranches(double margin, const Eigen::Ref<const Eigen::VectorXd>& reference_joints,
+                        JointLimits& limits) const;
+
   // Adds the barrier torques to tau (n) for the joints' angles and velocities (n each).
   // Returns how many knees were inside the margin.
   int addTorques(const Eigen::Ref<const Eigen::VectorXd>& joints, const Eigen::Ref<const Eigen::VectorXd>& joint_velocities,
@@ -81,6 +91,7 @@ class KneeSingularityGuard {
   int joint_count_;
   std::vector<int> knees_, branch_;
   std::vector<double> straight_;
+  std::vector<std::string> knee_names_;
 };
 
 }  // namespace legik

@@ -102,6 +102,10 @@ struct WalkSettings {
   // lean on a joint's stop fall with them held (docs/joint-limits.md).
   JointLimitMode joint_limits = JointLimitMode::Off;
   double joint_limit_brake = 50.0;  // rad/s² (m/s² for a slide), torque mode
+  // > 0: each knee kept this far [rad] from its straight angle on the stance's branch by a joint
+  // limit the solve holds (KneeSingularityGuard::narrowToBranches), whatever joint_limits says
+  // of the other joints; 0: off. With torque_knee_guard.margin = 0 it replaces the barrier.
+  double knee_branch = 0.0;
   // Commands (issue 17): a timeline of body-velocity commands (`--command T:VX,VY,WZ`), or a goal
   // (a pose or a path of poses) reached by the goal law. With either the gait is open-ended and
   // the walk lasts `duration` s of gait time (0: the timeline's last time + gait.cycles periods;

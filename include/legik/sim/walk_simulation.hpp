@@ -128,7 +128,8 @@ class WalkSimulation {
   bool program_steered_ = false;
   Configuration q_;
   Eigen::VectorXd v_, q_desired_, qdot_desired_, torque_, torque_limit_, forces_;
-  JointLimits joint_limits_;                      // the model's, when settings_.joint_limits
+  JointLimits joint_limits_;                      // the limits the solve holds (joint_limits, knee_branch)
+  bool hold_joint_limits_ = false;
   Eigen::VectorXd joint_lower_, joint_upper_;     // this tick's bounds on q̇ (servo) or a (torque)
   JointServoGains servo_gains_;  // the description's servo per joint (ServoSettings::perJoint)
   // Torque mode: each joint's armature beyond the one the torque controller adds to all (the

@@ -71,6 +71,27 @@ KneeSingularityGuard::KneeSingularityGuard(const Model& model, const std::vector
                             "' is its straight angle " + std::to_string(straight) + ": no branch to keep");
     straight_.push_back(straight);
     branch_.push_back(offset > 0 ? 1 : -1);
+    knee_names_.push_back(model.jointName(knees_[leg]));
+  }
+}
+
+void KneeSingularityGuard::narrowToBranches(double margin, const Eigen::Ref<const Eigen::VectorXd>& reference_joints,
+                                            JointLimits& limits) const {
+  if (!(margin > 0.0) || margin >= std::numbers::pi)
+    throw InvalidArgument("KneeSingularityGuard: a branch margin must be in (0, pi), got " + std::to_string(margin));
+  if (limits.size() != joint_count_ || reference_joints.size() != joint_count_)
+    throw InvalidArgument("KneeSingularityGuard: limits or reference not sized for the model's " +
+                          std::to_string(joint_count_) + " joints");
+  for (size_t leg = 0; leg < knees_.size(); ++leg) {
+    const int k = knees_[leg];
+    if (clearance(static_cast<int>(leg), reference_joints) < margin)
+      throw InvalidArgument("KneeSingularityGuard: the reference angle of knee '" + knee_names_[leg] + "' is within " +
+                            std::to_string(margin) + " rad of its straight angle: no room for the branch limit");
+    // The bound nearest the reference on the straight angle's side (θ* ± margin, unwrapped to it).
+    const double q = reference_joints[k];
+    const double edge = q - branch_[leg] * (clearance(static_cast<int>(leg), reference_joints) - margin);
+    if (branch_[leg] > 0) limits.lower[k] = std::max(limits.lower[k], edge);
+    else limits.upper[k] = std::min(limits.upper[k], edge);
   }
 }
 
