@@ -191,6 +191,27 @@ void tick(benchmark::State& state, BalanceMethod method, int legs, bool smooth, 
   }
 }
 
+// Method 3, four legs, random poses, with joint bounds above the tasks (BalanceController's SNS):
+// `rate` rad/s on every joint, wide (nothing held: the check alone) or binding (0.5 rad/s: some joints held, each
+// one more solve). state.counters["held"]: the mean number of joints held per tick.
+void boundedTick(benchmark::State& state, double rate) {
+  const LittleDog& dog = littleDog();
+  LocomotionController controller(dog.model, dog.feet, BalanceConfig{});
+  const int n = dog.model.jointCount();
+  controller.setJointBounds(Eigen::VectorXd::Constant(n, -rate), Eigen::VectorXd::Constant(n, rate));
+  const std::vector<LocomotionReferences>& refs = dog.random.references[0];
+  size_t i = 0;
+  double held = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % kConfigurations;
+    const BalanceResult& r = controller.update(dog.random.configurations[k], refs[k]);
+    held += r.saturated_joints;
+    benchmark::DoNotOptimize(r.qdot.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["held"] = held / static_cast<double>(std::max<size_t>(i, 1));
+}
+
 void referenceTick(benchmark::State& state, int legs, bool closed_form) {
   const LittleDog& dog = littleDog();
   ReferenceTick reference(dog.model, dog.feet, BalanceConfig{}.lambda, closed_form);
@@ -211,6 +232,8 @@ int main(int argc, char** argv) {
                                                            {"method2", BalanceMethod::Method2},
                                                            {"method3", BalanceMethod::Method3},
                                                            {"adaptive", BalanceMethod::AdaptiveMethod3}};
+  benchmark::RegisterBenchmark("BM_Tick/method3/4legs/joint_bounds_wide", boundedTick, 1e6);
+  benchmark::RegisterBenchmark("BM_Tick/method3/4legs/joint_bounds_binding", boundedTick, 0.5);
   for (int legs : {4, 3}) {
     std::string suffix = "/";
     suffix += std::to_string(legs);
