@@ -9,6 +9,8 @@ knees:   LittleDog in torque mode on every terrain board, methods 1 and 3: the k
          limit instead (--knee-guard 0 --knee-branch 0.1).
 hexapod: robots/testbots/hexapod.robot.json, 10 cycles, --joint-limits off | position | all.
 crawl:   LittleDog's fast crawl (0.8 s cycles of 0.1 m, 5 cycles) with --joint-limits off | position | all.
+stops:   LittleDog in servo mode on every terrain board, methods 1, 3 and adaptive, --joint-limits off |
+         position: the ticks with a measured joint pressed past its URDF range (joint_stop_tick_share).
 Every walk is `legik walk ... --out DIR/NAME --no-figures --no-physics-floor`. Standard library only.
 """
 import argparse
@@ -83,14 +85,31 @@ def crawl(a):
     return rows
 
 
+def stops(a):
+    rows = ["| board | method | `off`: outcome, ticks with a joint at its stop, deepest | `position`: outcome, ticks at a stop, "
+            "deepest, ticks held |", "|---|---|---|---|"]
+    for board in BOARDS:
+        for method in ("method1", "method3", "adaptive"):
+            cells = []
+            for limits in ("off", "position"):
+                s = walk(a, f"stops_{board}_{method}_{limits}",
+                         ["--terrain", board, "--controller", method, "--joint-limits", limits])
+                cell = f"{outcome(s)}, {100 * s['joint_stop_tick_share']:.1f} %, {1e3 * s['max_stop_depth']:.1f} mrad"
+                if limits != "off":
+                    cell += f", {100 * s['joint_limit_tick_share']:.1f} %"
+                cells.append(cell)
+            rows.append(f"| {board} | {method} | " + " | ".join(cells) + " |")
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--legik", default=os.path.join(ROOT, "build", "legik"))
     ap.add_argument("--work", default="/tmp/joint_limit_walks")
     ap.add_argument("--reuse", action="store_true")
-    ap.add_argument("--only", choices=["knees", "hexapod", "crawl"])
+    ap.add_argument("--only", choices=["knees", "hexapod", "crawl", "stops"])
     a = ap.parse_args()
-    for name, table in (("knees", knees), ("hexapod", hexapod), ("crawl", crawl)):
+    for name, table in (("knees", knees), ("hexapod", hexapod), ("crawl", crawl), ("stops", stops)):
         if a.only in (None, name):
             print(f"### {name}\n")
             print("\n".join(table(a)) + "\n")

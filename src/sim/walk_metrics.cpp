@@ -78,7 +78,7 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
   m.distance = log.back().base_position.x() - log.front().base_position.x();
   m.base_drift = (log.back().base_position.head<2>() - log.front().base_position.head<2>()).norm();
   double cog_sq = 0.0, lf_sq = 0.0, e_sum = 0.0, heading_sq = 0.0;
-  int lf_n = 0, e_n = 0, saturated = 0, held = 0;
+  int lf_n = 0, e_n = 0, saturated = 0, held = 0, at_stop = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
   std::vector<double> knee_changes, torque_changes;
   long infeasible = 0;
@@ -124,6 +124,8 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
     infeasible += s.forces_feasible ? 0 : 1;
     saturated += s.saturated ? 1 : 0;
     held += s.joints_held > 0 ? 1 : 0;
+    at_stop += s.stop_depth > WalkMetrics::kStopTolerance ? 1 : 0;
+    m.max_stop_depth = std::max(m.max_stop_depth, s.stop_depth);
     m.joints_held_max = std::max(m.joints_held_max, s.joints_held);
     m.max_constraint_residual = std::max(m.max_constraint_residual, s.constraint_residual);
     if (i > 0) {
@@ -185,6 +187,7 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
   if (!std::isfinite(m.min_stability_margin)) m.min_stability_margin = 0.0;
   m.saturated_share = static_cast<double>(saturated) / log.size();
   m.joint_limit_share = static_cast<double>(held) / log.size();
+  m.joint_stop_share = static_cast<double>(at_stop) / log.size();
   m.median_knee_change = median(knee_changes);
   m.median_torque_change = median(torque_changes);
   m.infeasible_force_share = static_cast<double>(infeasible) / log.size();

@@ -136,6 +136,8 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"deferred_commands", m.deferred_commands},
                  {"joint_limit_tick_share", m.joint_limit_share},
                  {"joints_held_max", m.joints_held_max},
+                 {"joint_stop_tick_share", m.joint_stop_share},
+                 {"max_stop_depth", m.max_stop_depth},
                  {"smallest_command_scale", m.smallest_command_scale},
                  {"foothold_fallbacks", m.foothold_fallbacks},
                  {"command_segments", segments(m)},
@@ -212,6 +214,9 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
       {"commands deferred to the cycle end", [](const WalkMetrics& m) { return std::to_string(m.deferred_commands); }},
       {"ticks holding a joint limit [%] / most joints", [&](const WalkMetrics& m) {
          return fixed(100.0 * m.joint_limit_share, 1) + " / " + std::to_string(m.joints_held_max);
+       }},
+      {"ticks with a joint at its stop [%] / deepest [mrad]", [&](const WalkMetrics& m) {
+         return fixed(100.0 * m.joint_stop_share, 1) + " / " + fixed(1e3 * m.max_stop_depth, 1);
        }},
       {"MuJoCo warnings", [](const WalkMetrics& m) { return std::to_string(m.physics_warnings); }},
       {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},

@@ -163,7 +163,8 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   qdot_desired_ = Eigen::VectorXd::Zero(n);
   torque_ = Eigen::VectorXd::Zero(n);
   torque_limit_ = robot_.torqueLimits(model_);
-  joint_limits_ = JointLimits::of(model_);
+  urdf_limits_ = JointLimits::of(model_);
+  joint_limits_ = urdf_limits_;
   const double inf = std::numeric_limits<double>::infinity();
   if (settings_.joint_limits == JointLimitMode::Off) {
     joint_limits_.lower.setConstant(-inf);
@@ -589,6 +590,9 @@ void WalkSimulation::record(const LocomotionReferences& refs, const BalanceResul
   }
   s.joint_qdot = result.joint_qdot;
   s.joints_held = result.saturated_joints;
+  s.stop_depth = 0.0;
+  for (int j = 0; j < model_.jointCount(); ++j)
+    s.stop_depth = std::max({s.stop_depth, q_.joints[j] - urdf_limits_.upper[j], urdf_limits_.lower[j] - q_.joints[j]});
   s.sigma_min_A = result.sigma_min_A;
   s.sigma_min_B = result.sigma_min_B;
   s.lambda = result.lambda;

@@ -38,6 +38,9 @@ struct WalkSample {
   PerLeg<Eigen::Vector3d> planned_force{};
   bool forces_feasible = true;
   int joints_held = 0;                              // joints the solve held at a limit's bound
+  // The measured joints against the URDF's ranges: how far the one furthest out was past its
+  // stop (rad or m; 0 inside; MuJoCo's limits are soft, a pressed joint goes a little beyond).
+  double stop_depth = 0.0;
   double norm_E2 = 0.0, norm_E3 = 0.0;              // ‖E_2‖_F, ‖E_3‖_F (swing ticks)
   double sigma_min_A = 0.0, sigma_min_B = 0.0, lambda = 0.0;
   double constraint_residual = 0.0;
@@ -93,6 +96,11 @@ struct WalkMetrics {
   // at least one joint at a limit's bound, and the most joints held on one tick.
   double joint_limit_share = 0.0;
   int joints_held_max = 0;
+  // Whatever the solve holds: the share of ticks with a measured joint past its URDF range by
+  // more than kStopTolerance (pressed into its stop), and the deepest excursion (rad or m).
+  static constexpr double kStopTolerance = 1e-3;
+  double joint_stop_share = 0.0;
+  double max_stop_depth = 0.0;
   double max_constraint_residual = 0.0;             // ‖J_stance q̇‖ of the command: 0 by construction
   // What "the stance feet held" means in the simulation: the largest horizontal distance a
   // foot's contact point slid over the ground during one stance (its sliding velocity

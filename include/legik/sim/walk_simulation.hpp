@@ -128,6 +128,7 @@ class WalkSimulation {
   bool program_steered_ = false;
   Configuration q_;
   Eigen::VectorXd v_, q_desired_, qdot_desired_, torque_, torque_limit_, forces_;
+  JointLimits urdf_limits_;                       // the model's (the stops of the log's stop_depth)
   JointLimits joint_limits_;                      // the limits the solve holds (joint_limits, knee_branch)
   bool hold_joint_limits_ = false;
   Eigen::VectorXd joint_lower_, joint_upper_;     // this tick's bounds on q̇ (servo) or a (torque)
