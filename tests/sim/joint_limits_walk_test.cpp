@@ -38,7 +38,12 @@ double worstExcursion(const char* joint_limits, double seconds, sim::WalkMetrics
 
 TEST(JointLimitsInTheWalk, TheServoCommandStaysInsideTheJointRanges) {
   const double seconds = 3.0;
-  EXPECT_GT(worstExcursion("off", seconds, nullptr), 0.05);  // without: q* leaves a range
+  sim::WalkMetrics off;
+  EXPECT_GT(worstExcursion("off", seconds, &off), 0.05);  // without: q* leaves a range
+  // ... and the servo presses the measured joint past its stop (docs/hexapod.md: a tibia at
+  // 0.553 rad against its 0.5 rad limit), which the walk reports.
+  EXPECT_GT(off.max_stop_depth, 0.01);
+  EXPECT_GT(off.joint_stop_share, 0.0);
   sim::WalkMetrics m;
   EXPECT_LE(worstExcursion("position", seconds, &m), 1e-9);
   EXPECT_GT(m.joint_limit_share, 0.0);  // and the walk says it held joints
