@@ -41,6 +41,12 @@ struct ContactTorques {
   std::vector<bool> saturated;               // n: |τ_i| > limit_i
   int saturated_count = 0;
   bool all_pushing = true, all_in_cone = true;  // over the k contacts
+  // max_i ‖f_i,xy‖ / (μ f_i,z) over the contacts with ‖f_i‖ > 1e-9 ‖f‖ (≤ 1: inside the cones;
+  // 1e9 for a tangential force on a pulling contact or μ = 0; 0 without contacts).
+  double cone_usage = 0.0;
+  // solveDistributed with ForceCone::Pyramid: the cones could not carry the base's wrench and
+  // the distribution relaxed A f = b (ContactForceDistribution::coneFallback).
+  bool cone_fallback = false;
   // ‖M a + h − Sᵀ τ − J_cᵀ f‖: 0 up to round-off when the EOM is solvable; otherwise what no
   // torque can produce (e.g. the base's acceleration in flight).
   double residual = 0.0;
@@ -55,7 +61,8 @@ class ContactConsistentTorques {
   // coordinates leave the forces undetermined). Throws InvalidArgument otherwise.
   ContactConsistentTorques(int joint_count, int max_contacts);
 
-  // Coulomb friction coefficient μ ≥ 0 for the cone check (default 1).
+  // Coulomb friction coefficient μ ≥ 0 for the cone check (default 1), and for the
+  // distribution's pyramids when distribution().cone() is ForceCone::Pyramid.
   void setFriction(double mu);
   // Per-joint torque limits (n, each > 0; default +∞) for the saturation check and tau_command.
   void setTorqueLimits(const Eigen::Ref<const Eigen::VectorXd>& limits);

@@ -34,7 +34,10 @@ struct TorqueControlSettings {
   // walk fell at 11.4 s; λ = 1e-4, 3e-4 and 1e-3 all walk four cycles).
   double posture_damping = 1e-4;
   AccelerationGains gains;        // the PD gains of ẍ*
-  double friction = 1.0;          // μ of the friction-cone check
+  double friction = 1.0;          // μ of the friction-cone check (and of the pyramids)
+  // How the distributed forces meet the cones (ContactForceDistribution): Weighted (encouraged
+  // by the tangential weight; the default) or Pyramid (hard constraints, a QP).
+  ForceCone force_cone = ForceCone::Weighted;
   double joint_armature = 0.0;    // kg·m², added to every joint's diagonal entry of M
   Eigen::VectorXd torque_limits;  // n, N·m; empty: unlimited
 };

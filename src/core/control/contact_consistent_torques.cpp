@@ -44,6 +44,7 @@ void ContactConsistentTorques::setFriction(double mu) {
     throw InvalidArgument("ContactConsistentTorques: friction coefficient must be a finite number >= 0, got " +
                           std::to_string(mu));
   mu_ = mu;
+  distribution_.setFriction(mu);  // the same μ for ForceCone::Pyramid's cones
 }
 
 void ContactConsistentTorques::setTorqueLimits(const Eigen::Ref<const Eigen::VectorXd>& limits) {
@@ -113,6 +114,7 @@ const ContactTorques& ContactConsistentTorques::solve(const Eigen::Ref<const Eig
                                                       const Eigen::Ref<const Eigen::VectorXd>& h,
                                                       const Eigen::Ref<const Eigen::MatrixXd>& Jc,
                                                       const Eigen::Ref<const Eigen::VectorXd>& a) {
+  result_.cone_fallback = false;
   checkSizes(M, h, Jc, a);
   const int c = static_cast<int>(Jc.rows()), free_rows = nv_ - c;
   ContactTorques& r = result_;
@@ -167,6 +169,7 @@ const ContactTorques& ContactConsistentTorques::solveDistributed(const Eigen::Re
   // The base rows hold no torque (S = [I_n 0]): they alone decide f.
   base_rows_.leftCols(c) = Jc.rightCols(6).transpose();
   r.forces.head(c) = distribution_.solve(base_rows_.leftCols(c), b.tail(6), shares);
+  r.cone_fallback = distribution_.coneFallback();
   r.status = distribution_.residual() <= 1e-9 * (1.0 + b.tail(6).norm()) ? SolveStatus::Ok : SolveStatus::Singular;
   // The joint rows then give τ exactly.
   r.tau = b.head(n_);
@@ -200,6 +203,8 @@ void ContactConsistentTorques::finish(const Eigen::Ref<const Eigen::MatrixXd>& M
 void ContactConsistentTorques::checkContacts() {
   ContactTorques& r = result_;
   r.all_pushing = r.all_in_cone = true;
+  r.cone_usage = 0.0;
+  const double negligible = 1e-9 * r.forces.head(3 * r.contact_count).norm();
   for (int i = 0; i < r.contact_count; ++i) {
     ContactForceCheck& check = r.contacts[i];
     const auto f = r.forces.segment<3>(3 * i);
@@ -209,6 +214,11 @@ void ContactConsistentTorques::checkContacts() {
     check.in_cone = check.tangential <= mu_ * check.normal;
     r.all_pushing = r.all_pushing && check.pushing;
     r.all_in_cone = r.all_in_cone && check.in_cone;
+    if (std::hypot(check.tangential, check.normal) > negligible) {
+      const double usage = check.tangential == 0.0 ? (check.normal >= 0.0 ? 0.0 : 1e9)
+                           : (check.normal > 0.0 && mu_ > 0.0 ? check.tangential / (mu_ * check.normal) : 1e9);
+      r.cone_usage = std::max(r.cone_usage, std::min(usage, 1e9));
+    }
   }
 }
 

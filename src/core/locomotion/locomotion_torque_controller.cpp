@@ -33,6 +33,7 @@ LocomotionTorqueController::LocomotionTorqueController(const Model& model, std::
     throw InvalidArgument("LocomotionTorqueController: friction must be finite and >= 0, got " +
                           std::to_string(settings.friction));
   inverse_dynamics_.setFriction(settings.friction);
+  inverse_dynamics_.distribution().setCone(settings.force_cone);
   if (settings.torque_limits.size() > 0) inverse_dynamics_.setTorqueLimits(settings.torque_limits);
 }
 
