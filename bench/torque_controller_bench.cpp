@@ -2,7 +2,8 @@
 // task velocities and drifts J̇v, M(q) by CRBA (+ armature), h(q, v) by RNEA, the prioritized
 // solve at the acceleration level, the contact-consistent torques and forces — by the weighted,
 // pushing force distribution with load shares, as `legik walk --control torque` runs it (and, for
-// comparison, the minimum-norm torques, `_MinimumNorm`). The contact set alternates 4 → 3 → 4
+// comparison, the minimum-norm torques, `_MinimumNorm`; and the friction pyramids as hard
+// constraints, `--force-cone pyramid`, `_Pyramid`: goal ≤ 25 µs median). The contact set alternates 4 → 3 → 4
 // legs, as the crawl does, one four-leg tick ramping a leg's share.
 //   ./build/bench/torque_controller_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -44,13 +45,16 @@ struct Setup {
   }
 };
 
-void tick(benchmark::State& state, BalanceMethod method, bool distributed = true) {
+void tick(benchmark::State& state, BalanceMethod method, bool distributed = true,
+          ForceCone cone = ForceCone::Weighted) {
   static const Setup s;
   TorqueControlSettings settings;
   settings.controller.method = method;
   settings.controller.sigma_min_diagnostics = false;  // as a deployed loop would run
   settings.joint_armature = s.robot.servo.armature;
   settings.torque_limits = s.robot.torqueLimits(s.model);
+  settings.friction = s.robot.friction;
+  settings.force_cone = cone;
   LocomotionTorqueController c(s.model, s.feet, settings);
   const std::array<double, 4> shares{1.0, 1.0, 1.0, 0.4};
   long i = 0;
@@ -66,11 +70,15 @@ void BM_TorqueTick_Method2(benchmark::State& st) { tick(st, BalanceMethod::Metho
 void BM_TorqueTick_Method3(benchmark::State& st) { tick(st, BalanceMethod::Method3); }
 void BM_TorqueTick_AdaptiveMethod3(benchmark::State& st) { tick(st, BalanceMethod::AdaptiveMethod3); }
 void BM_TorqueTick_Method3_MinimumNorm(benchmark::State& st) { tick(st, BalanceMethod::Method3, false); }
+void BM_TorqueTick_Method1_Pyramid(benchmark::State& st) { tick(st, BalanceMethod::Method1, true, ForceCone::Pyramid); }
+void BM_TorqueTick_Method3_Pyramid(benchmark::State& st) { tick(st, BalanceMethod::Method3, true, ForceCone::Pyramid); }
 BENCHMARK(BM_TorqueTick_Method1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TorqueTick_Method2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TorqueTick_Method3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TorqueTick_AdaptiveMethod3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TorqueTick_Method3_MinimumNorm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TorqueTick_Method1_Pyramid)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TorqueTick_Method3_Pyramid)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -81,7 +81,7 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
   int lf_n = 0, e_n = 0, saturated = 0, held = 0, at_stop = 0;
   m.min_stability_margin = std::numeric_limits<double>::infinity();
   std::vector<double> knee_changes, torque_changes;
-  long infeasible = 0;
+  long infeasible = 0, cone_fallbacks = 0;
   // Ticks within ±2 of a contact switch (a lift-off or a touch-down: the swinging legs change)
   // belong to that switch; the rest are "elsewhere".
   std::vector<bool> near_switch(log.size(), false);
@@ -122,6 +122,8 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
     m.peak_joint_qdot = std::max(m.peak_joint_qdot, s.joint_qdot.cwiseAbs().maxCoeff());
     if (s.torque.size() > 0) m.peak_torque = std::max(m.peak_torque, s.torque.cwiseAbs().maxCoeff());
     infeasible += s.forces_feasible ? 0 : 1;
+    m.cone_usage_max = std::max(m.cone_usage_max, s.cone_usage);
+    cone_fallbacks += s.cone_fallback;
     saturated += s.saturated ? 1 : 0;
     held += s.joints_held > 0 ? 1 : 0;
     at_stop += s.stop_depth > WalkMetrics::kStopTolerance ? 1 : 0;
@@ -191,6 +193,7 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
   m.median_knee_change = median(knee_changes);
   m.median_torque_change = median(torque_changes);
   m.infeasible_force_share = static_cast<double>(infeasible) / log.size();
+  m.cone_fallback_share = static_cast<double>(cone_fallbacks) / log.size();
   m.switch_jump_ratio = m.median_knee_change > 0 ? m.switch_jump_max / m.median_knee_change : 0.0;
   m.command_segments = commandSegments(log, blend_time, period);
   m.final_heading_error = wrap(log.back().base_rpy.z() - log.back().heading_reference);

@@ -46,6 +46,10 @@ const std::vector<WalkOption>& walkOptions() {
                        true));
     t.push_back(option("load_ramp", &O::load_ramp,
                        "Torque mode: seconds over which a foot's load is ramped in after touch-down and out before lift-off (0: minimum-norm torques)"));
+    t.push_back(option("force_cone", &O::force_cone,
+                       "Torque mode: the distributed forces' friction cones, weighted (encouraged by a tangential "
+                       "weight; the default) | pyramid (held as hard constraints: inscribed pyramids in a QP)",
+                       true));
     t.push_back(option("knee_guard", &O::knee_guard,
                        "Torque mode: margin [rad] from the straight knee inside which a barrier keeps each knee on its branch (0: off; default 0.2)"));
     t.push_back(option("knee_branch", &O::knee_branch,
@@ -270,6 +274,7 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
     }
   }
   s.joint_limits = parseJointLimitMode(o.joint_limits);
+  s.torque_force_cone = parseForceCone(o.force_cone);
   if (o.contact_point == "rolling") s.rolling_contact = true;
   else if (o.contact_point == "centre") s.rolling_contact = false;
   else throw InvalidArgument("unknown --contact-point '" + o.contact_point + "' (choose rolling or centre)");

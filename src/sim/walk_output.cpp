@@ -138,6 +138,8 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"joints_held_max", m.joints_held_max},
                  {"joint_stop_tick_share", m.joint_stop_share},
                  {"max_stop_depth", m.max_stop_depth},
+                 {"cone_usage_max", m.cone_usage_max},
+                 {"cone_fallback_tick_share", m.cone_fallback_share},
                  {"smallest_command_scale", m.smallest_command_scale},
                  {"foothold_fallbacks", m.foothold_fallbacks},
                  {"command_segments", segments(m)},
@@ -217,6 +219,9 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
        }},
       {"ticks with a joint at its stop [%] / deepest [mrad]", [&](const WalkMetrics& m) {
          return fixed(100.0 * m.joint_stop_share, 1) + " / " + fixed(1e3 * m.max_stop_depth, 1);
+       }},
+      {"cone usage max / fallback ticks [%]", [&](const WalkMetrics& m) {
+         return fixed(m.cone_usage_max, 3) + " / " + fixed(100.0 * m.cone_fallback_share, 1);
        }},
       {"MuJoCo warnings", [](const WalkMetrics& m) { return std::to_string(m.physics_warnings); }},
       {"real-time factor", [&](const WalkMetrics& m) { return fixed(m.real_time_factor, 1) + "x"; }},

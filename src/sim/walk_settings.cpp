@@ -52,6 +52,12 @@ const char* toString(JointLimitMode mode) {
   return mode == JointLimitMode::Off ? "off" : (mode == JointLimitMode::Position ? "position" : "all");
 }
 
+ForceCone parseForceCone(const std::string& name) {
+  if (name == "weighted") return ForceCone::Weighted;
+  if (name == "pyramid") return ForceCone::Pyramid;
+  throw InvalidArgument("--force-cone must be weighted or pyramid, got '" + name + "'");
+}
+
 JointLimitMode parseJointLimitMode(const std::string& name) {
   if (name == "off") return JointLimitMode::Off;
   if (name == "position") return JointLimitMode::Position;

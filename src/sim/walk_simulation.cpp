@@ -125,6 +125,7 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     torque.controller = settings_.controller;
     torque.gains = settings_.torque_gains;
     torque.friction = settings_.floor_friction >= 0 ? settings_.floor_friction : robot_.friction;
+    torque.force_cone = settings_.torque_force_cone;
     // The scene's rotor inertia (generateMjcf): the controller adds one armature to every joint,
     // the revolute joints'; the prismatic joints' own, when it differs, is added in driveTorques.
     torque.joint_armature = robot_.servo.armature;
@@ -547,6 +548,8 @@ bool WalkSimulation::tick() {
       if (refs.stance.contains(leg) && !refs.swing.contains(leg)) s.planned_force[leg] = solution->forces.segment<3>(3 * k++);
     }
     s.forces_feasible = solution->all_pushing && solution->all_in_cone;
+    s.cone_usage = solution->cone_usage;
+    s.cone_fallback = solution->cone_fallback;
     driveTorques(*solution, s);
   } else {
     if (hold_joint_limits_) {

@@ -35,6 +35,7 @@ SUMMARY_KEYS = {
     "deferred_commands": "deferred_commands",
     "joint_limit_tick_share": "joint_limit_share", "joints_held_max": "joints_held_max",
     "joint_stop_tick_share": "joint_stop_share", "max_stop_depth": "max_stop_depth",
+    "cone_usage_max": "cone_usage_max", "cone_fallback_tick_share": "cone_fallback_share",
     "smallest_command_scale": "smallest_command_scale", "foothold_fallbacks": "foothold_fallbacks",
     "command_segments": "command_segments", "final_heading_error_rad": "final_heading_error",
     "heading_error_rms_rad": "heading_error_rms", "goal_distance_m": "goal_distance",

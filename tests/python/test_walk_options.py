@@ -75,6 +75,7 @@ def changed(tmp_path):
         "duration": ({"command": "0:0.02,0,0", "duration": 3.0}, "duration", 3.0),
         "contact_point": ({"contact_point": "centre"}, "rolling_contact", False),
         "joint_limits": ({"joint_limits": "all"}, "joint_limits", "all"),
+        "force_cone": ({"force_cone": "pyramid"}, "torque_force_cone", "pyramid"),
         "knee_branch": ({"knee_branch": 0.1}, "knee_branch", 0.1),
         "footholds": ({"footholds": "mid_stance"}, "footholds", "mid_stance"),
         "step_feedback": ({"step_feedback": 0.1}, "step_feedback", 0.1),

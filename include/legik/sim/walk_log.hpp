@@ -37,6 +37,8 @@ struct WalkSample {
   // whether every one pushed and lay in the friction cone (servo mode: none planned, true).
   PerLeg<Eigen::Vector3d> planned_force{};
   bool forces_feasible = true;
+  double cone_usage = 0.0;     // torque mode: ContactTorques::cone_usage of the planned forces
+  bool cone_fallback = false;  // torque mode, --force-cone pyramid: the cones could not carry the wrench
   int joints_held = 0;                              // joints the solve held at a limit's bound
   // The measured joints against the URDF's ranges: how far the one furthest out was past its
   // stop (rad or m; 0 inside; MuJoCo's limits are soft, a pressed joint goes a little beyond).
@@ -101,6 +103,10 @@ struct WalkMetrics {
   static constexpr double kStopTolerance = 1e-3;
   double joint_stop_share = 0.0;
   double max_stop_depth = 0.0;
+  // Torque mode: the largest ContactTorques::cone_usage (‖f_xy‖ / (μ f_z)) of the planned forces
+  // over the walk, and the share of ticks on which --force-cone pyramid had to relax the wrench.
+  double cone_usage_max = 0.0;
+  double cone_fallback_share = 0.0;
   double max_constraint_residual = 0.0;             // ‖J_stance q̇‖ of the command: 0 by construction
   // What "the stance feet held" means in the simulation: the largest horizontal distance a
   // foot's contact point slid over the ground during one stance (its sliding velocity

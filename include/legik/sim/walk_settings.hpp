@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "legik/control/contact_force_distribution.hpp"
 #include "legik/control/knee_singularity_guard.hpp"
 #include "legik/locomotion/gait.hpp"
 #include "legik/locomotion/goal_controller.hpp"
@@ -57,6 +58,9 @@ const char* toString(JointLimitMode mode);
 // "off" | "position" | "all"; InvalidArgument naming the text otherwise.
 JointLimitMode parseJointLimitMode(const std::string& name);
 
+// "weighted" | "pyramid" (WalkSettings::torque_force_cone); InvalidArgument naming the text otherwise.
+ForceCone parseForceCone(const std::string& name);
+
 // Which gait pattern a walk uses (gaitPreset), made for the robot's legs when the walk starts.
 struct GaitChoice {
   std::string name = "crawl";       // a preset name (gaitPresetNames()) or "custom"
@@ -86,6 +90,10 @@ struct WalkSettings {
   // Torque mode: the knees' barrier away from the straight leg (KneeSingularityGuard; margin 0
   // turns it off). Without it the stretched hind legs flip onto their joint limits.
   KneeGuardSettings torque_knee_guard;
+  // Torque mode with a load ramp: the distributed forces' friction cones, encouraged by the
+  // tangential weight (Weighted, the paper's walk) or held as hard constraints (Pyramid: the
+  // inscribed friction pyramids in a QP; see docs/friction-cones.md).
+  ForceCone torque_force_cone = ForceCone::Weighted;
   GaitChoice pattern;              // which legs swing when
   GaitSettings gait;               // the rest of the gait (its pattern is made from `pattern`)
   // Zmp with gait.zmp_height = 0: z_c is the COG's height above the feet after settling.
