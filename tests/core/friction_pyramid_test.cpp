@@ -272,6 +272,7 @@ TEST(FrictionPyramid, RelaxedWhenTheConesCannotCarryTheWrench) {
     EXPECT_LE((gather(f, loaded) - expected).norm(), 1e-7 * expected.norm());
     EXPECT_LE(solver.coneUsage(), 1.0 + 1e-9);
     EXPECT_GT(solver.residual(), 1e-3) << "the wrench is not carried, and the residual says so";
+    for (int i = 0; i < 4; ++i) EXPECT_GE(f[3 * i + 2], 0.0) << "an apex's round-off is snapped to 0, never pulls";
     for (int i = 0; i < 4; ++i)
       if (c.shares[i] == 0) {
         EXPECT_EQ(f.segment<3>(3 * i).norm(), 0.0);

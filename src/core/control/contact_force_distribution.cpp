@@ -87,19 +87,24 @@ Eigen::VectorBlock<const Eigen::VectorXd> ContactForceDistribution::solve(const 
                             " must have unit length, got " + std::to_string(normals.col(i).norm()));
 
   cone_fallback_ = false;
-  if (cone_ == ForceCone::Pyramid)
+  auto f = forces_.head(c);
+  if (cone_ == ForceCone::Pyramid) {
     solvePyramid(A, b, shares, normals);
-  else
+    // A contact at its pyramid's apex holds round-off (±1e-15 N), not a force: set it to 0, so
+    // that it neither pulls nor leaves its cone.
+    const double negligible = 1e-9 * f.norm();
+    for (int i = 0; i < k; ++i)
+      if (f.segment<3>(3 * i).norm() <= negligible) f.segment<3>(3 * i).setZero();
+  } else {
     solveWeighted(A, b, shares);
-  const auto f = forces_.head(c);
+  }
   wrench_error_.noalias() = A * f;
   wrench_error_ -= b;
   residual_ = wrench_error_.norm();
   cone_usage_ = 0.0;
-  const double negligible = 1e-9 * f.norm();  // a pyramid's apex holds round-off, not a force
   for (int i = 0; i < k; ++i) {
     const Eigen::Vector3d fi = f.segment<3>(3 * i), n = normals.col(i);
-    if (fi.norm() <= negligible) continue;
+    if (fi.norm() <= 1e-9 * f.norm()) continue;
     const double fn = fi.dot(n), ft = (fi - fn * n).norm();
     const double usage = ft == 0.0 ? (fn >= 0.0 ? 0.0 : 1e9) : (fn > 0.0 && mu_ > 0.0 ? ft / (mu_ * fn) : 1e9);
     cone_usage_ = std::max(cone_usage_, std::min(usage, 1e9));
