@@ -280,6 +280,23 @@ TEST(FrictionPyramid, RelaxedWhenTheConesCannotCarryTheWrench) {
   }
 }
 
+// A wrench pulling the base down harder than gravity: no pushing force helps, the relaxed
+// optimum is f = 0 (every contact at its apex), exactly 0 rather than round-off.
+TEST(FrictionPyramid, AWrenchOnlyPullingCanCarryGivesExactlyNoForce) {
+  std::mt19937 rng(37);
+  ContactForceDistribution solver(4);
+  solver.setCone(ForceCone::Pyramid);
+  solver.setFriction(0.7);
+  const Eigen::MatrixXd A = wrenchMap(feet(4, rng));
+  Eigen::VectorXd b(6);
+  b << 1.0, -0.5, -5.0, 0.1, 0.2, 0.0;
+  const Eigen::VectorXd f = solver.solve(A, b, Eigen::Vector4d(1, 1, 0.5, 1));
+  EXPECT_TRUE(solver.coneFallback());
+  EXPECT_EQ(f.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(solver.coneUsage(), 0.0);
+  EXPECT_NEAR(solver.residual(), b.norm(), 1e-12);
+}
+
 // The default is today's distribution: a Pyramid solver set back to Weighted gives its numbers
 // bit for bit, and the cone usage is reported for both.
 TEST(FrictionPyramid, WeightedIsTheDefaultAndUnchanged) {

@@ -29,7 +29,7 @@
 //   min ½ fᵀ W f + ½ ρ ‖A f − b‖²   s.t. the same cone rows,
 // always feasible (f = 0 satisfies the cones when f_min = 0), reported by coneFallback() when
 // at least three contacts were loaded (the cones, not the rank, were the reason). A contact
-// left at its pyramid's apex (‖f_i‖ ≤ 1e-9 ‖f‖: round-off) gets f_i = 0 exactly.
+// left at its pyramid's apex (‖f_i‖ ≤ 1e-9 (‖f‖ + ‖b‖): round-off) gets f_i = 0 exactly.
 // Allocation-free for any 0 ≤ k ≤ K after construction.
 #pragma once
 

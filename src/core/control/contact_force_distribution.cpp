@@ -91,8 +91,9 @@ Eigen::VectorBlock<const Eigen::VectorXd> ContactForceDistribution::solve(const 
   if (cone_ == ForceCone::Pyramid) {
     solvePyramid(A, b, shares, normals);
     // A contact at its pyramid's apex holds round-off (±1e-15 N), not a force: set it to 0, so
-    // that it neither pulls nor leaves its cone.
-    const double negligible = 1e-9 * f.norm();
+    // that it neither pulls nor leaves its cone (‖b‖ in the scale: a relaxed wrench that no
+    // pushing force helps, e.g. a base accelerating down faster than gravity, leaves f ≈ 0).
+    const double negligible = 1e-9 * (f.norm() + b.norm());
     for (int i = 0; i < k; ++i)
       if (f.segment<3>(3 * i).norm() <= negligible) f.segment<3>(3 * i).setZero();
   } else {
