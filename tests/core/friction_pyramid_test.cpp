@@ -176,7 +176,7 @@ TEST(FrictionPyramid, EqualsTheBruteForceOptimum) {
     Eigen::VectorXd expected;
     const bool feasible = bruteForce(qp, expected);
     const Eigen::VectorXd f = solver.solve(A, b, shares);
-    EXPECT_LE(solver.coneUsage(), 1.0 + 1e-9) << "trial " << trial << " " << toString(solver.qpStatus()) << " " << solver.coneFallback();
+    EXPECT_LE(solver.coneUsage(), 1.0) << "trial " << trial;  // strictly: the pyramid is shrunk by 1e-12
     ASSERT_EQ(!solver.coneFallback(), feasible) << "trial " << trial;
     if (!feasible) {
       ++relaxed;
@@ -270,7 +270,7 @@ TEST(FrictionPyramid, RelaxedWhenTheConesCannotCarryTheWrench) {
     EXPECT_EQ(solver.coneFallback(), c.fallback);
     EXPECT_EQ(solver.qpStatus(), QpStatus::Optimal);
     EXPECT_LE((gather(f, loaded) - expected).norm(), 1e-7 * expected.norm());
-    EXPECT_LE(solver.coneUsage(), 1.0 + 1e-9);
+    EXPECT_LE(solver.coneUsage(), 1.0);
     EXPECT_GT(solver.residual(), 1e-3) << "the wrench is not carried, and the residual says so";
     for (int i = 0; i < 4; ++i) EXPECT_GE(f[3 * i + 2], 0.0) << "an apex's round-off is snapped to 0, never pulls";
     for (int i = 0; i < 4; ++i)

@@ -95,6 +95,8 @@ class ContactForceDistribution {
   void solvePyramid(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
                     const Eigen::Ref<const Eigen::VectorXd>& shares, const Eigen::Ref<const Eigen::MatrixXd>& normals);
 
+  void clampIntoPyramids(const Eigen::Ref<const Eigen::MatrixXd>& normals, double mu, int loaded);
+
   int max_contacts_;
   double tangential_weight_ = 10.0;
   ForceCone cone_ = ForceCone::Weighted;

@@ -169,7 +169,9 @@ void ContactForceDistribution::solvePyramid(const Eigen::Ref<const Eigen::Matrix
   H.setZero();
   G.setZero();
   h.setZero();
-  const double mu = mu_ / std::sqrt(2.0);  // the inscribed pyramid's half-width per tangent
+  // The inscribed pyramid's half-width per tangent, shrunk by 1e-12 so that a force on its edge
+  // (‖f_t‖ = μ f_n) stays inside the exact cone through round-off.
+  const double mu = mu_ / std::sqrt(2.0) * (1.0 - 1e-12);
   double max_weight = 0.0;
   for (int j = 0; j < loaded; ++j) {
     const int i = loaded_[j];
@@ -199,6 +201,7 @@ void ContactForceDistribution::solvePyramid(const Eigen::Ref<const Eigen::Matrix
     qp_status_ = qp_.solve(H, g, Al, b, G, h);
     if (qp_status_ == QpStatus::Optimal) {
       for (int j = 0; j < loaded; ++j) forces_.segment<3>(3 * loaded_[j]) = qp_.x().segment<3>(3 * j);
+      clampIntoPyramids(normals, mu, loaded);
       return;
     }
     cone_fallback_ = true;
@@ -213,6 +216,25 @@ void ContactForceDistribution::solvePyramid(const Eigen::Ref<const Eigen::Matrix
     return;
   }
   for (int j = 0; j < loaded; ++j) forces_.segment<3>(3 * loaded_[j]) = qp_.x().segment<3>(3 * j);
+  clampIntoPyramids(normals, mu, loaded);
+}
+
+void ContactForceDistribution::clampIntoPyramids(const Eigen::Ref<const Eigen::MatrixXd>& normals, double mu,
+                                                 int loaded) {
+  // The QP holds its rows to 1e-10 of the forces' scale: clamp each loaded force's components
+  // into its pyramid exactly (a change of that order), so the cone check never sees round-off.
+  for (int j = 0; j < loaded; ++j) {
+    const int i = loaded_[j];
+    const Eigen::Vector3d n = normals.col(i);
+    Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - n.x() * n;
+    if (t1.norm() < 0.1) t1 = Eigen::Vector3d::UnitY() - n.y() * n;
+    t1.normalize();
+    const Eigen::Vector3d t2 = n.cross(t1);
+    auto fi = forces_.segment<3>(3 * i);
+    const double fn = std::max(fi.dot(n), f_min_);
+    const double a = std::clamp(fi.dot(t1), -mu * fn, mu * fn), c = std::clamp(fi.dot(t2), -mu * fn, mu * fn);
+    fi = fn * n + a * t1 + c * t2;
+  }
 }
 
 }  // namespace legik
