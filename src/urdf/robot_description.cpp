@@ -292,7 +292,15 @@ Model RobotDescription::buildModel() const {
     builder.addFrame({leg.name + "_foot", leg.foot_link, leg.foot_offset});
   }
   // The builder's errors name the URDF (its source), also for a foot frame on a link it lacks.
-  return fromNamedUrdf(*this, [&] { return builder.build(); });
+  Model model = fromNamedUrdf(*this, [&] { return builder.build(); });
+  // A leg whose foot is its own "<leg>_foot" link was given no frame above: that link must exist
+  // (found by robot_description_fuzzer after 11.4 M inputs: a leg "leg8" on "leg8_foot" of the
+  // hexapod, which has six legs, got the model's error, naming neither file).
+  for (const LegDescription& leg : legs)
+    if (!model.hasFrame(leg.name + "_foot"))
+      throw ModelError(urdf_path + ": leg '" + leg.name + "': no link or frame named '" + leg.foot_link +
+                       "' (named by \"urdf\" in " + source + ")");
+  return model;
 }
 
 std::vector<std::string> RobotDescription::urdfWarnings() const {

@@ -239,5 +239,23 @@ TEST(MessageContract, AnErrorOfTheNamedUrdfNamesTheDescription) {
   }
 }
 
+// Found by robot_description_fuzzer after 11.4 M inputs: a leg named "leg8" whose foot is the
+// link "leg8_foot" (a URDF's own foot link gets no extra frame), on the six-legged hexapod that
+// has no such link. The model's "no link or frame named" reached the user naming neither file.
+TEST(MessageContract, RegressionAFootLinkNamedLikeItsLegThatTheUrdfLacks) {
+  const std::string text =
+      fileText(std::string(LEGIK_SOURCE_DIR) + "/fuzz/seeds/description/regression_foot_link_named_like_its_leg.robot.json");
+  ASSERT_NE(text.find("\"leg8_foot\""), std::string::npos) << "the seed lost its leg8_foot";
+  const std::string source = kDir + "fuzz.robot.json";  // as the fuzz target names it
+  const RobotDescription d = RobotDescription::parse(text, source);
+  try {
+    d.buildModel();
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()), d.urdf_path + ": leg 'leg8': no link or frame named 'leg8_foot' (named by \"urdf\" in " +
+                                         source + ")");
+  }
+}
+
 }  // namespace
 }  // namespace legik
