@@ -15,25 +15,13 @@
 
 #include "legik/error.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/contact_wrench.hpp"
 
 namespace legik {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& p) {
-  Eigen::Matrix3d S;
-  S << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
-  return S;
-}
-
-// The base rows of J_cᵀ for point contacts at p_i (base origin at 0): force and moment sums.
-Eigen::MatrixXd wrenchMap(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::MatrixXd A(6, 3 * points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    A.block<3, 3>(0, 3 * i).setIdentity();
-    A.block<3, 3>(3, 3 * i) = skew(points[i]);
-  }
-  return A;
-}
+using testing::skew;
+using testing::wrenchMap;
 
 // Three draws in order (the arguments of one call are evaluated in an unspecified order, which
 // gcc and clang choose differently: the same seed would give the two builds different data).

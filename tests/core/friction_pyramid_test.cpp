@@ -16,24 +16,13 @@
 #include "legik/control/contact_force_distribution.hpp"
 #include "legik/error.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/contact_wrench.hpp"
 
 namespace legik {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& p) {
-  Eigen::Matrix3d S;
-  S << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
-  return S;
-}
-
-Eigen::MatrixXd wrenchMap(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::MatrixXd A(6, 3 * points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    A.block<3, 3>(0, 3 * i).setIdentity();
-    A.block<3, 3>(3, 3 * i) = skew(points[i]);
-  }
-  return A;
-}
+using testing::skew;
+using testing::wrenchMap;
 
 std::vector<Eigen::Vector3d> feet(int k, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-0.02, 0.02);

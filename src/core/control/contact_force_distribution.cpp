@@ -11,6 +11,15 @@ namespace legik {
 
 namespace {
 
+// The pyramid's tangents at a contact of unit normal n: t₁ the world x (else y) axis made
+// orthogonal to n, t₂ = n × t₁. For n = z: x and y.
+void tangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
+  t1 = Eigen::Vector3d::UnitX() - n.x() * n;
+  if (t1.norm() < 0.1) t1 = Eigen::Vector3d::UnitY() - n.y() * n;
+  t1.normalize();
+  t2 = n.cross(t1);
+}
+
 int checkedContacts(int max_contacts) {
   if (max_contacts < 0)
     throw InvalidArgument("ContactForceDistribution: max contacts must be >= 0, got " + std::to_string(max_contacts));
@@ -176,11 +185,8 @@ void ContactForceDistribution::solvePyramid(const Eigen::Ref<const Eigen::Matrix
   for (int j = 0; j < loaded; ++j) {
     const int i = loaded_[j];
     const Eigen::Vector3d n = normals.col(i);
-    // t₁: the world x (else y) axis made orthogonal to n; t₂ = n × t₁. For n = z: x and y.
-    Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - n.x() * n;
-    if (t1.norm() < 0.1) t1 = Eigen::Vector3d::UnitY() - n.y() * n;
-    t1.normalize();
-    const Eigen::Vector3d t2 = n.cross(t1);
+    Eigen::Vector3d t1, t2;
+    tangents(n, t1, t2);
     // W_i = (1/s_i) (w_t (I − n nᵀ) + n nᵀ).
     const Eigen::Matrix3d nn = n * n.transpose();
     H.block<3, 3>(3 * j, 3 * j) =
@@ -226,10 +232,8 @@ void ContactForceDistribution::clampIntoPyramids(const Eigen::Ref<const Eigen::M
   for (int j = 0; j < loaded; ++j) {
     const int i = loaded_[j];
     const Eigen::Vector3d n = normals.col(i);
-    Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - n.x() * n;
-    if (t1.norm() < 0.1) t1 = Eigen::Vector3d::UnitY() - n.y() * n;
-    t1.normalize();
-    const Eigen::Vector3d t2 = n.cross(t1);
+    Eigen::Vector3d t1, t2;
+    tangents(n, t1, t2);
     auto fi = forces_.segment<3>(3 * i);
     const double fn = std::max(fi.dot(n), f_min_);
     const double a = std::clamp(fi.dot(t1), -mu * fn, mu * fn), c = std::clamp(fi.dot(t2), -mu * fn, mu * fn);
