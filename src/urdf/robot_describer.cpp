@@ -8,6 +8,8 @@
 
 #include "describe_steps.hpp"
 #include "legik/error.hpp"
+#include "legik/model/physical_bounds.hpp"
+#include "legik/urdf/robot_description.hpp"
 #include "legik/urdf/urdf_loader.hpp"
 
 namespace legik::urdf {
@@ -34,6 +36,27 @@ std::string format(const char* fmt, double x) {
   char s[64];
   std::snprintf(s, sizeof s, fmt, x);
   return s;
+}
+
+// What `legik describe` writes must load as `legik walk --robot` loads it: every value inferred
+// within the loader's bounds (legik/model/physical_bounds.hpp). A robot whose description would
+// not is refused here, naming the URDF, rather than written and refused later naming the JSON.
+void requireLoadable(const DescribedRobot& robot, const std::string& urdf_path) {
+  if (robot.description.legs.size() < 3) return;  // no description is written
+  const std::string beside = urdf_path + ".robot.json";
+  std::string json;
+  try {
+    json = descriptionJson(robot, beside);
+  } catch (const ModelError&) {
+    return;  // a path the description cannot name: the writer says so, for the path it is given
+  }
+  try {
+    (void)RobotDescription::parse(json, beside);
+  } catch (const ModelError& e) {
+    std::string why = e.what();
+    if (why.rfind(beside + ": ", 0) == 0) why.erase(0, beside.size() + 2);
+    throw ModelError(urdf_path + ": the description inferred from it would not load: " + why);
+  }
 }
 
 }  // namespace
@@ -87,6 +110,12 @@ DescribedRobot describeRobot(UrdfFile file, const std::string& urdf_path) {
                              leg.report.foot_rule + ", at the joint '" + leg.report.joints.back() +
                              "' itself: put the foot's offset in 'foot_offset'");
     if (leg.report.knee_joint.empty()) kneeless.push_back("'" + leg.report.name + "'");
+    // A foot as large as no robot's (the URDF loads: its collision shapes are read for this only).
+    // Found by fuzz/robot_describer_fuzzer: a sphere of 4e6 m gave a description that did not load.
+    if (leg.report.foot_radius > bounds::max_length)
+      throw ModelError(urdf_path + ": leg '" + leg.report.name + "': " +
+                       bounds::beyond("the radius of its foot (" + leg.report.foot_rule + ")", leg.report.foot_radius,
+                                      bounds::max_length, "m"));
     if (leg.report.foot_radius > 0) {
       radius_sum += leg.report.foot_radius;
       radius_min = std::min(radius_min, leg.report.foot_radius);
@@ -119,6 +148,7 @@ DescribedRobot describeRobot(UrdfFile file, const std::string& urdf_path) {
     out.unknowns.push_back("prismatic joints " + joined(quoted) + ": none moves a foot vertically, so the servo rule gives them no "
                            "stiffness and they read the revolute kp in N/m: check them");
   out.unknowns.push_back("ground friction: not in a URDF, 1.0 written");
+  requireLoadable(out, urdf_path);
   return out;
 }
 

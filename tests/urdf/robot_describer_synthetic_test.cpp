@@ -269,5 +269,28 @@ TEST(RobotDescriberSynthetic, NamesADescriptionCannotHoldAreRefused) {
   }
 }
 
+// Found by fuzz/robot_describer_fuzzer after 534 k inputs: a foot sphere of radius 8e6 m was
+// described, and the description written ("foot_radius": 4e6, the feet's mean) did not load
+// (beyond legik/model/physical_bounds.hpp). The URDF loads (its collision shapes are read by
+// describe only), so describe refuses it, naming the URDF, the leg and the sphere.
+TEST(RobotDescriberSynthetic, AFootNoRobotHasIsRefused) {
+  std::string xml = testing::quadrupedUrdf(testing::synthQuadruped());
+  const std::string small = "<sphere radius=\"0.010000\"/>";
+  const std::size_t at = xml.find(small);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, small.size(), "<sphere radius=\"8e6\"/>");
+  expectError("huge_foot", xml,
+              "leg 'fl': the radius of its foot (the sphere <collision> on 'fl_shank') 8e+06 m is beyond the 1e+03 m any robot has");
+  // The fuzzer's input itself, the committed seed.
+  const std::string seed = std::string(LEGIK_SOURCE_DIR) + "/fuzz/seeds/describe/regression_foot_sphere_no_robot_has.urdf";
+  try {
+    urdf::describeRobot(seed);
+    FAIL() << "expected the seed to be refused";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(seed + ": leg '", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is beyond the 1e+03 m any robot has"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace legik
