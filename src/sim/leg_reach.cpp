@@ -73,18 +73,4 @@ double maxStride(const RobotDescription& robot, const Model& model, double lift_
   return std::max(best, 0.0);
 }
 
-double meanLegReach(const RobotDescription& robot, const Model& model) {
-  const std::vector<LegApex> legs = apexes(robot, model, 0.0);
-  double sum = 0.0;
-  for (const LegApex& leg : legs) sum += leg.reach;
-  return legs.empty() ? 0.0 : sum / static_cast<double>(legs.size());
-}
-
-double dynamicGaitPeriod(const RobotDescription& robot, const Model& model) {
-  // LittleDog's legs reach 0.2007 m (meanLegReach, to 0.1 mm); its trot walks 10 cycles at 0.6 s in servo and
-  // torque mode, methods 1 and 3 (0.3-0.5 s: method 1 falls in servo mode; 1 s: torque falls).
-  constexpr double kLittleDogReach = 0.2007, kLittleDogPeriod = 0.6;
-  return kLittleDogPeriod * std::sqrt(meanLegReach(robot, model) / kLittleDogReach);
-}
-
 }  // namespace legik::sim

@@ -66,7 +66,7 @@ const std::vector<WalkOption>& walkOptions() {
     t.push_back(option("seed", &O::seed, "Seed of the rocks board (and of the --map-error bumps)", true));
     t.push_back(option("map_error", &O::map_error, "Unmodelled bumps of up to +-E m in the physics only (needs --terrain)", true));
     t.push_back(option("clearance", &O::clearance, "Swing clearance over the terrain [m] (default 0.01)"));
-    t.push_back(option("period", &O::period, "Seconds per gait cycle (default: the robot's, 6 for LittleDog)"));
+    t.push_back(option("period", &O::period, "Seconds per gait cycle (default: the robot's, 6 for LittleDog; 0.6 for trot, walking_trot, pace and bound)"));
     t.push_back(option("stride", &O::stride, "Forward step of each foot per cycle [m] (default: the robot's)"));
     t.push_back(option("lift", &O::lift, "Swing foot lift [m] (default: the robot's)"));
     t.push_back(option("margin", &O::margin, "COG stability margin inside the support triangle [m]"));
@@ -225,7 +225,7 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
                          s.pattern.name == "bound";
   // The robot's period is a crawl's (LittleDog: 6 s, a trot's swing of 3 s falls within 1.1 s):
   // the dynamic gaits bring their own unless --period says otherwise.
-  if (needs_zmp && !o.period) s.pattern.period = dynamicGaitPeriod(robot, robot.buildModel());
+  if (needs_zmp && !o.period) s.pattern.period = kDynamicGaitPeriod;
   if (o.cog_plan == "auto")
     s.cog_plan = s.pattern.period >= kStaticPlanShortestPeriod && !needs_zmp ? CogPlan::Static : CogPlan::Zmp;
   else s.cog_plan = parseCogPlan(o.cog_plan);

@@ -22,12 +22,4 @@ void requireSwingWithinReach(const RobotDescription& robot, const Model& model, 
 // Commands asking more are scaled down to it (GaitSettings::max_step).
 double maxStride(const RobotDescription& robot, const Model& model, double lift_height);
 
-// The legs' mean reach (m): the sum of each leg's segment lengths, as above.
-double meanLegReach(const RobotDescription& robot, const Model& model);
-
-// The cycle time of the dynamic gaits (trot, walking_trot, pace, bound) when none is given: the
-// 0.6 s LittleDog (0.2 m legs) trots at with methods 1 and 3 in servo and torque mode, scaled to
-// other robots at an equal Froude number (T ∝ √(L / g)). The robot's own period is a crawl's.
-double dynamicGaitPeriod(const RobotDescription& robot, const Model& model);
-
 }  // namespace legik::sim

@@ -35,6 +35,14 @@ ControlMode parseControlMode(const std::string& name);
 // The COG reference of the gait: the paper's static plan (COG in the support regions), or the
 // dynamic one (ZMP in them, GaitSettings::zmp_height) on the cart-table height the robot stands
 // at after settling.
+// The cycle time of the dynamic gaits (trot, walking_trot, pace, bound) when none is given (the
+// robot's own period is a crawl's). One for every robot, measured: the trot walks 10 cycles in
+// torque mode at 0.3-0.6 s on LittleDog (0.7 s falls with method 1) and at 0.3-0.75 s on the
+// 13 kg trotbot (0.8 s falls), and 3 cycles at 0.6 s in both modes and methods on every quadruped
+// in robots/. Scaling LittleDog's 0.6 s by an equal Froude number (T ∝ √L) gave the trotbot
+// 0.93 s, where torque mode fell within 0.84 s: the window does not grow with the legs.
+inline constexpr double kDynamicGaitPeriod = 0.6;  // s
+
 enum class CogPlan { Static, Zmp };
 const char* toString(CogPlan plan);
 // "static" | "zmp"; InvalidArgument naming the text otherwise.
