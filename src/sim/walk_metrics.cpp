@@ -68,6 +68,28 @@ std::vector<CommandSegment> commandSegments(const std::vector<WalkSample>& log, 
   return out;
 }
 
+// The mean of v_x over the whole cycles after the first, [T, N T] with N the cycles up to the
+// last tick with a leg in the air (the walk's final stand is not its pace); over t >= 0 when
+// that leaves less than one cycle.
+double meanSpeed(const std::vector<WalkSample>& log, double period) {
+  double last_swing = 0.0;
+  for (const WalkSample& s : log)
+    if (!s.swing.empty()) last_swing = s.t;
+  const double cycles = period > 0.0 ? std::ceil(last_swing / period - 1e-6) : 0.0;
+  double steady = 0.0, all = 0.0;
+  long steady_n = 0, all_n = 0;
+  for (const WalkSample& s : log) {
+    if (s.t < 0.0) continue;
+    all += s.base_twist.x();
+    ++all_n;
+    if (cycles >= 2.0 && s.t >= period && s.t < cycles * period) {
+      steady += s.base_twist.x();
+      ++steady_n;
+    }
+  }
+  return steady_n > 0 ? steady / steady_n : all_n > 0 ? all / all_n : 0.0;
+}
+
 }  // namespace
 
 WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const std::vector<int>& knees, int method,
@@ -94,6 +116,8 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
   PerLeg<bool> in_stance{};
   long stance_ticks = 0, unloaded_ticks = 0;
   double yaw_unwrapped = 0.0;
+  double roll_sq = 0.0, pitch_sq = 0.0;
+  long gait_ticks = 0;
 
   for (size_t i = 0; i < log.size(); ++i) {
     const WalkSample& s = log[i];
@@ -101,6 +125,11 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
     const double e = (s.cog_desired.head<2>() - s.cog.head<2>()).norm();
     cog_sq += e * e;
     m.cog_max = std::max(m.cog_max, e);
+    if (s.t >= 0.0) {
+      ++gait_ticks;
+      roll_sq += s.base_rpy.x() * s.base_rpy.x();
+      pitch_sq += s.base_rpy.y() * s.base_rpy.y();
+    }
     const double heading_error = wrap(s.base_rpy.z() - s.heading_reference);
     heading_sq += heading_error * heading_error;
     if (i > 0) yaw_unwrapped += wrap(s.base_rpy.z() - log[i - 1].base_rpy.z());
@@ -199,6 +228,11 @@ WalkMetrics computeMetrics(const std::vector<WalkSample>& log, int legs, const s
   m.final_heading_error = wrap(log.back().base_rpy.z() - log.back().heading_reference);
   m.heading_error_rms = std::sqrt(heading_sq / log.size());
   m.turned = yaw_unwrapped;
+  m.speed = meanSpeed(log, period);
+  if (gait_ticks > 0) {
+    m.roll_rms = std::sqrt(roll_sq / gait_ticks);
+    m.pitch_rms = std::sqrt(pitch_sq / gait_ticks);
+  }
   return m;
 }
 

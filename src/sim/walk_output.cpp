@@ -98,6 +98,9 @@ void writeSummaryJson(const std::string& path, const std::vector<WalkMetrics>& r
                  {"lambda", m.lambda},
                  {"duration_s", m.duration},
                  {"distance_m", m.distance},
+                 {"speed_m_s", m.speed},
+                 {"roll_rms_rad", m.roll_rms},
+                 {"pitch_rms_rad", m.pitch_rms},
                  {"planned_distance_m", m.planned_distance},
                  {"fell", m.fell},
                  {"cog_xy_rms_m", m.cog_rms},
@@ -178,6 +181,10 @@ void printTable(std::ostream& out, const std::vector<WalkMetrics>& runs) {
       {"lambda", [&](const WalkMetrics& m) { return fixed(m.lambda, 3); }},
       {"walked [m] / planned", [&](const WalkMetrics& m) { return fixed(m.distance, 3) + " / " + fixed(m.planned_distance, 2); }},
       {"fell", [](const WalkMetrics& m) { return m.fell ? m.end : std::string("no"); }},
+      {"speed [m/s]", [&](const WalkMetrics& m) { return fixed(m.speed, 3); }},
+      {"body roll / pitch rms [deg]", [&](const WalkMetrics& m) {
+         return fixed(m.roll_rms * 180.0 / M_PI, 2) + " / " + fixed(m.pitch_rms * 180.0 / M_PI, 2);
+       }},
       {"COG xy error rms / max [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.cog_rms, 2) + " / " + fixed(1e3 * m.cog_max, 2); }},
       {"min stability margin [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.min_stability_margin, 1); }},
       {"LF swing z error rms / max [mm]", [&](const WalkMetrics& m) { return fixed(1e3 * m.lf_swing_z_rms, 2) + " / " + fixed(1e3 * m.lf_swing_z_max, 2); }},

@@ -41,6 +41,7 @@ SUMMARY_KEYS = {
     "heading_error_rms_rad": "heading_error_rms", "goal_distance_m": "goal_distance",
     "goal_heading_error_rad": "goal_heading_error", "goal_reached_time_s": "goal_reached_time",
     "base_drift_m": "base_drift", "turned_rad": "turned",
+    "speed_m_s": "speed", "roll_rms_rad": "roll_rms", "pitch_rms_rad": "pitch_rms",
 }
 TIMINGS = {"wall_time_s", "real_time_factor", "physics_floor_s", "wall_over_physics_floor"}
 

@@ -72,6 +72,13 @@ struct WalkMetrics {
   double lambda = 0.0;
   double duration = 0.0;           // s of gait simulated
   double distance = 0.0;           // m, base x travelled
+  // The mean forward speed (m/s): the base's measured v_x in its heading frame, averaged over the
+  // gait cycles after the first, up to the last with a leg in the air (the steady pace: the first
+  // cycle starts from rest, the walk ends in a stand; with fewer than two cycles, over every tick
+  // at t ≥ 0). And over
+  // the gait (t ≥ 0, after the settling), the rms of the base's roll and pitch (rad).
+  double speed = 0.0;
+  double roll_rms = 0.0, pitch_rms = 0.0;
   double planned_distance = 0.0;   // m
   bool fell = false;
   double cog_rms = 0.0, cog_max = 0.0;              // m, COG xy tracking error
