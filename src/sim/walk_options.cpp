@@ -47,8 +47,9 @@ const std::vector<WalkOption>& walkOptions() {
     t.push_back(option("load_ramp", &O::load_ramp,
                        "Torque mode: seconds over which a foot's load is ramped in after touch-down and out before lift-off (0: minimum-norm torques)"));
     t.push_back(option("force_cone", &O::force_cone,
-                       "Torque mode: the distributed forces' friction cones, weighted (encouraged by a tangential "
-                       "weight; the default) | pyramid (held as hard constraints: inscribed pyramids in a QP)",
+                       "Torque mode: the distributed forces' friction cones, auto (pyramid for the gaits with two "
+                       "feet down, weighted otherwise) | weighted (encouraged by a tangential weight) | pyramid "
+                       "(held as hard constraints: inscribed pyramids in a QP)",
                        true));
     t.push_back(option("knee_guard", &O::knee_guard,
                        "Torque mode: margin [rad] from the straight knee inside which a barrier keeps each knee on its branch (0: off; default 0.2)"));
@@ -274,7 +275,17 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
     }
   }
   s.joint_limits = parseJointLimitMode(o.joint_limits);
-  s.torque_force_cone = parseForceCone(o.force_cone);
+  // auto: the cones held where a gait has two feet down (measured, docs/gaits.md: the trots' and
+  // walking trots' planned forces reach 5-600 times their cones when only encouraged, and walk
+  // as far with the cones held); the crawls keep the weighted distribution their numbers were
+  // measured with.
+  if (o.force_cone == "auto") {
+    const bool two_feet = needs_zmp || (s.pattern.name == "custom" &&
+                                        customGait(s.pattern.period, s.pattern.lift_off, s.pattern.swing).minimumStanceLegs() < 3);
+    s.torque_force_cone = two_feet ? ForceCone::Pyramid : ForceCone::Weighted;
+  } else {
+    s.torque_force_cone = parseForceCone(o.force_cone);
+  }
   if (o.contact_point == "rolling") s.rolling_contact = true;
   else if (o.contact_point == "centre") s.rolling_contact = false;
   else throw InvalidArgument("unknown --contact-point '" + o.contact_point + "' (choose rolling or centre)");

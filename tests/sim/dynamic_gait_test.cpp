@@ -45,5 +45,33 @@ TEST(DynamicGaits, TheTrotWalksFromItsDefaults) {
   EXPECT_EQ(makeSettings(dog, o, BalanceMethod::Method3).pattern.period, 0.4);
 }
 
+// --force-cone auto: the cones held for the gaits with two feet down (presets and custom ones),
+// weighted for the crawl and the wave, whose numbers were measured so; a choice given is kept.
+TEST(DynamicGaits, TheConesAreHeldWhereTwoFeetCarryTheRobot) {
+  const RobotDescription dog = RobotDescription::load(kLittleDog);
+  const auto cone = [&](WalkOptions o) {
+    o.robot = kLittleDog;
+    return makeSettings(dog, o, BalanceMethod::Method3).torque_force_cone;
+  };
+  WalkOptions o;
+  EXPECT_EQ(cone(o), ForceCone::Weighted);  // the paper's crawl
+  for (const char* gait : {"trot", "walking_trot", "pace", "bound"}) {
+    o.gait = gait;
+    EXPECT_EQ(cone(o), ForceCone::Pyramid) << gait;
+  }
+  o.gait = "custom";
+  o.cog_plan = "zmp";
+  o.gait_phases = {0.0, 0.5, 0.5, 0.0};  // a trot written by hand: two feet down
+  o.gait_swing = {0.5};
+  EXPECT_EQ(cone(o), ForceCone::Pyramid);
+  o.gait_phases = {0.0, 0.25, 0.5, 0.75};  // one leg at a time
+  o.gait_swing = {0.2};
+  EXPECT_EQ(cone(o), ForceCone::Weighted);
+  o = WalkOptions();
+  o.gait = "trot";
+  o.force_cone = "weighted";
+  EXPECT_EQ(cone(o), ForceCone::Weighted);
+}
+
 }  // namespace
 }  // namespace legik::sim

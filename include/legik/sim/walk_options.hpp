@@ -37,7 +37,7 @@ struct WalkOptions {
   std::optional<double> joint_damping;       // torque mode: N·m·s/rad around the planned velocity
   std::optional<double> load_ramp;           // torque mode: s of the stance-load ramps
   std::optional<double> knee_guard;          // torque mode: rad, the knees' barrier margin (0: off)
-  std::string force_cone = "weighted";       // torque mode: weighted | pyramid (the cones as hard constraints)
+  std::string force_cone = "auto";           // torque mode: auto | weighted | pyramid (the cones as hard constraints)
   std::optional<double> knee_branch;         // rad: the knees' branch held as a joint limit (0: off)
   std::string method2_swing = "floating_base";  // floating_base | joint_columns
   std::string posture = "compensated";       // compensated | literal
