@@ -76,6 +76,43 @@ for _board in TERRAIN_SPEED_BOARDS:
             ["sweep", "--terrain", _board, "--periods"] + _periods + ["--strides"] + _strides
             + ["--controllers", "method1", "method3", "--controls", "servo", "torque", "--no-figures"])
 
+# The dynamic gaits (docs/gaits.md, issue 19). The trot's speed targets: torque mode with the
+# friction pyramids as hard constraints, at the fastest setups measured to keep the stance slip
+# within 5 mm; servo mode and the weighted cones beside them.
+GAIT_ROBOTS = {"LittleDog": "robots/littledog/littledog.robot.json", "trotbot": "robots/testbots/trotbot.robot.json"}
+TROT_SETUPS = {"LittleDog": ("0.3", "0.1"), "trotbot": ("0.22", "0.2")}
+TROT_VARIANTS = [("torque", "method1", "pyramid"), ("torque", "method3", "pyramid"), ("torque", "method3", "weighted"),
+                 ("servo", "method1", None), ("servo", "method3", None)]
+
+
+def gait_run(*parts):
+    return "gait_" + "_".join(re.sub(r"[^a-z0-9]+", "", str(p).lower()) for p in parts)
+
+
+for _robot, (_period, _stride) in TROT_SETUPS.items():
+    for _control, _method, _cone in TROT_VARIANTS:
+        RUNS[gait_run("trot", _robot, _control, _method, _cone)] = (
+            ["walk", "--robot", GAIT_ROBOTS[_robot], "--gait", "trot", "--control", _control, "--controller", _method,
+             "--period", _period, "--stride", _stride, "--cycles", "10"]
+            + (["--force-cone", _cone] if _cone else []) + QUIET)
+# Trotting on commands (the trotbot, the default 0.6 s trot): turning, side steps, an arc.
+GAIT_COMMANDS = [("turn 0.5 rad/s", "0:0,0,0.5"), ("turn 1.0 rad/s", "0:0,0,1.0"), ("side 0.1 m/s", "0:0,0.1,0"),
+                 ("side 0.2 m/s", "0:0,0.2,0"), ("arc 0.3 m/s, 0.5 rad/s", "0:0.3,0,0.5")]
+for _label, _command in GAIT_COMMANDS:
+    for _method in ("method1", "method3"):
+        RUNS[gait_run("command", _label, _method)] = (
+            ["walk", "--robot", GAIT_ROBOTS["trotbot"], "--gait", "trot", "--control", "torque", "--controller", _method,
+             "--force-cone", "pyramid", "--command", _command, "--duration", "6"] + QUIET)
+# Every two-feet preset from its defaults (0.6 s cycles, the robot's stride), 10 cycles.
+GAIT_PRESETS = ["trot", "walking_trot", "pace", "bound"]
+for _robot in GAIT_ROBOTS:
+    for _gait in GAIT_PRESETS:
+        for _control in ("servo", "torque"):
+            for _method in ("method1", "method3"):
+                RUNS[gait_run("preset", _robot, _gait, _control, _method)] = (
+                    ["walk", "--robot", GAIT_ROBOTS[_robot], "--gait", _gait, "--control", _control, "--controller",
+                     _method, "--cycles", "10"] + QUIET)
+
 
 def command_text(run):
     return "legik " + " ".join(RUNS[run])
@@ -451,6 +488,56 @@ class Block:
         self.name, self.doc, self.runs, self.render, self.fast = name, doc, runs, render, fast
 
 
+def render_trot_targets(out):
+    header = ["robot, cycle × stride", "mode", "cones", "method", "speed [m/s]", "stance slip max [mm]",
+              "cone usage max", "pyramids short", "roll / pitch rms [°]", "fell"]
+    rows = []
+    for robot, (period, stride) in TROT_SETUPS.items():
+        for control, method, cone in TROT_VARIANTS:
+            m = out[gait_run("trot", robot, control, method, cone)][0]
+            torque = control == "torque"
+            rows.append([f"{robot}, {period} s × {stride} m", control, cone or "–", pretty(method), f(m["speed_m_s"], 3),
+                         mm(m["stance_slip_max"], 1), f(m["cone_usage_max"], 3) if torque else "–",
+                         pct(m["cone_fallback_tick_share"], 2) if cone == "pyramid" else "–",
+                         f"{f(m['roll_rms_rad'] * 57.29578, 1)} / {f(m['pitch_rms_rad'] * 57.29578, 1)}", fell_text(m)])
+    cmd = "legik walk --robot R --gait trot --control C --controller M --period P --stride S --cycles 10 [--force-cone K]"
+    return [f"`{cmd}`; speed: the mean over the cycles after the first; cone usage: max ‖f_t‖ / (μ f_n) of the planned "
+            "forces over every tick; pyramids short: the ticks with three or more feet loaded whose pyramids could not "
+            "carry the base's wrench (the relaxed solve's forces then, inside the pyramids):", ""] + table(header, rows)
+
+
+def render_trot_commands(out):
+    header = ["command", "method", "commanded (v_x, v_y, ω_z)", "achieved", "stance slip max [mm]", "fell"]
+    rows = []
+    for label, _ in GAIT_COMMANDS:
+        for method in ("method1", "method3"):
+            m = out[gait_run("command", label, method)][0]
+            seg = next((g for g in m["command_segments"] if any(abs(c) > 0 for c in g["commanded"])), None)
+            triple = lambda v: "(" + ", ".join(f(x, 3) for x in v) + ")"
+            rows.append([label, pretty(method), triple(seg["commanded"]) if seg else "–", triple(seg["achieved"]) if seg else "–",
+                         mm(m["stance_slip_max"], 1), fell_text(m)])
+    cmd = ("legik walk --robot robots/testbots/trotbot.robot.json --gait trot --control torque --controller M "
+           "--force-cone pyramid --command 0:VX,VY,WZ --duration 6")
+    return [f"`{cmd}` (the default 0.6 s trot; achieved: the base's twist in its heading frame, averaged over whole "
+            "cycles after the command's blend):", ""] + table(header, rows)
+
+
+def render_gait_presets(out):
+    variants = [(c, m) for c in ("servo", "torque") for m in ("method1", "method3")]
+    header = ["robot", "gait"] + [f"{c} {pretty(m)}" for c, m in variants]
+    rows = []
+    for robot in GAIT_ROBOTS:
+        for gait in GAIT_PRESETS:
+            cells = []
+            for control, method in variants:
+                m = out[gait_run("preset", robot, gait, control, method)][0]
+                cells.append(f"fell {m['end'].split('= ')[-1]}" if m["fell"] else f"{f(m['speed_m_s'], 3)} m/s")
+            rows.append([robot, gait] + cells)
+    cmd = "legik walk --robot R --gait G --control C --controller M --cycles 10"
+    return [f"`{cmd}` (each preset's defaults: 0.6 s cycles, the robot's stride; a walk that finishes shows its mean "
+            "speed, one that falls when):", ""] + table(header, rows)
+
+
 BLOCKS = [
     Block("readme.cpp_example", "README.md", [], code_block("examples/quick_start/main.cpp", "cpp"), True),
     Block("readme.python_example", "README.md", [], code_block("tests/python/quick_start.py", "python"), True),
@@ -470,6 +557,13 @@ BLOCKS = [
           render_terrain, False),
     Block("terrain.speed", "docs/terrain.md",
           [f"terrain_sweep_{b}_{s}" for b in TERRAIN_SPEED_BOARDS for s in ("0.08", "0.09")], render_terrain_speed, False),
+    Block("gaits.trot_targets", "docs/gaits.md",
+          [gait_run("trot", r, c, m, k) for r in TROT_SETUPS for c, m, k in TROT_VARIANTS], render_trot_targets, False),
+    Block("gaits.trot_commands", "docs/gaits.md",
+          [gait_run("command", l, m) for l, _ in GAIT_COMMANDS for m in ("method1", "method3")], render_trot_commands, False),
+    Block("gaits.presets", "docs/gaits.md",
+          [gait_run("preset", r, g, c, m) for r in GAIT_ROBOTS for g in GAIT_PRESETS for c in ("servo", "torque")
+           for m in ("method1", "method3")], render_gait_presets, False),
 ]
 
 

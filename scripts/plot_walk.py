@@ -682,6 +682,62 @@ def command_tracking(runs, outdir):
         save(fig, outdir, "command_tracking_%s.png" % key)
 
 
+def summary_field(outdir, key, field):
+    """A field of the run's summary.json entry, or None."""
+    try:
+        with open(os.path.join(outdir, "summary.json")) as f:
+            for run in json.load(f):
+                if run.get("controller") == key:
+                    return run.get(field)
+    except (OSError, ValueError):
+        pass
+    return None
+
+
+def gait_timeline(runs, outdir):
+    """The contact timeline (each leg's planned stance and measured contact) above the forward
+    speed, for the gaits that lift more than one leg at a time (issue 19)."""
+    for key, r in runs.items():
+        gait = summary_field(outdir, key, "gait")
+        if gait in (None, "crawl", "wave", "stand") or not r.has("t", "base_vx"):
+            continue
+        legs = summary_legs(outdir, key)
+        t = r.get("t")
+        keep = t >= 0
+        t = t[keep]
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True, gridspec_kw={"height_ratios": [1, 1.2]})
+        cmap = plt.get_cmap("tab10")
+        for i, leg in enumerate(legs):
+            if not r.has(leg + "_stance", leg + "_force"):
+                continue
+            y = len(legs) - 1 - i
+            for (a, b, _, _) in intervals(r.get(leg + "_stance")[keep] > 0.5, t):
+                top.broken_barh([(a, b - a)], (y - 0.4, 0.8), color=cmap(i % 10), alpha=0.25, lw=0)
+            for (a, b, _, _) in intervals(r.get(leg + "_force")[keep] > 1.0, t):
+                top.broken_barh([(a, b - a)], (y - 0.2, 0.4), color=cmap(i % 10), lw=0)
+        top.set_yticks(range(len(legs)))
+        top.set_yticklabels(list(reversed(legs)))
+        top.set_title("Contacts – %s, %s: planned stance (light), measured contact > 1 N (dark)" % (key, gait), fontsize=10)
+        vx = r.get("base_vx")[keep]
+        bottom.plot(t, vx, color="tab:green", lw=0.6, alpha=0.6, label="base v_x (heading frame)")
+        period = gait_period(outdir, key)
+        window = max(1, int(round(period / np.median(np.diff(t))))) if period else 0
+        if window > 1 and len(t) > window:
+            mean = np.convolve(vx, np.ones(window) / window, mode="valid")
+            bottom.plot(t[window // 2:window // 2 + len(mean)], mean, color="tab:red", lw=1.4, label="mean over a cycle")
+        if r.has("cmd_vx"):
+            bottom.plot(t, r.get("cmd_vx")[keep], color="k", lw=1.0, label="commanded")
+        speed = summary_field(outdir, key, "speed_m_s")
+        if speed is not None:
+            bottom.axhline(speed, color="tab:red", ls="--", lw=0.8, label="mean speed %.3f m/s" % speed)
+        bottom.set_ylabel("forward speed [m/s]")
+        bottom.set_xlabel("time [s]")
+        bottom.grid(alpha=0.3)
+        bottom.legend(fontsize=8, loc="lower right", ncol=2)
+        fig.tight_layout()
+        save(fig, outdir, "gait_%s.png" % key)
+
+
 def main(argv):
     if len(argv) != 2:
         sys.stderr.write("usage: %s OUTDIR\n" % os.path.basename(argv[0]))
@@ -711,6 +767,7 @@ def main(argv):
         ("overview", lambda: overview(runs, outdir)),
         ("top_view", lambda: top_view(runs, outdir)),
         ("command_tracking", lambda: command_tracking(runs, outdir)),
+        ("gait_timeline", lambda: gait_timeline(runs, outdir)),
     ]
     for name, job in jobs:
         try:
