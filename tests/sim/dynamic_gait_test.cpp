@@ -73,5 +73,34 @@ TEST(DynamicGaits, TheConesAreHeldWhereTwoFeetCarryTheRobot) {
   EXPECT_EQ(cone(o), ForceCone::Weighted);
 }
 
+// Issue 19's target 1, torque mode with the cones held (the default for a trot), methods 1 and 3,
+// 10 cycles: LittleDog trots at >= 0.25 m/s, the 13 kg trotbot at >= 0.8 m/s, both with stance
+// slip <= 5 mm and every planned force inside its cone. The setups are docs/gaits.md's.
+TEST(DynamicGaits, TheTrotReachesItsSpeedTargets) {
+  struct Case {
+    std::string robot;
+    double period, stride, speed;
+  };
+  for (const Case& c : {Case{kLittleDog, 0.3, 0.1, 0.25}, Case{kTestbots + "trotbot.robot.json", 0.22, 0.2, 0.8}}) {
+    const RobotDescription robot = RobotDescription::load(c.robot);
+    for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method3}) {
+      SCOPED_TRACE(robot.name + ", " + toString(method));
+      WalkOptions o;
+      o.robot = c.robot;
+      o.gait = "trot";
+      o.control = "torque";
+      o.period = c.period;
+      o.stride = c.stride;
+      o.cycles = 10;
+      WalkSimulation walk(robot, makeSettings(robot, o, method));
+      const WalkMetrics m = walk.run();
+      EXPECT_FALSE(m.fell) << m.end;
+      EXPECT_GE(m.speed, c.speed);
+      EXPECT_LE(m.stance_slip_max, 0.005);
+      EXPECT_LE(m.cone_usage_max, 1.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace legik::sim
