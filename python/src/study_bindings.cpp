@@ -51,7 +51,7 @@ py::object robustness(const py::object& robot_arg, const std::vector<std::string
 
 py::object sweep(const py::object& robot_arg, const std::vector<double>& periods, const std::vector<double>& strides,
                  const std::vector<std::string>& controllers, const std::vector<std::string>& controls, int threads,
-                 const py::object& cycles, const py::kwargs& kwargs) {
+                 const py::object& cycles, const std::vector<std::string>& gaits, const py::kwargs& kwargs) {
   const RobotDescription robot = robotArgument(robot_arg);
   WalkArguments args = pythonDefaults();
   args.options.cycles = 5;  // as `legik sweep`: the speed targets' length
@@ -62,6 +62,7 @@ py::object sweep(const py::object& robot_arg, const std::vector<double>& periods
   grid.strides = strides;
   grid.controllers = controllers;
   grid.controls = controls;
+  grid.gaits = gaits;
   grid.threads = threads;
   std::vector<sim::SweepPoint> points;
   {
@@ -93,8 +94,9 @@ void bindStudies(py::module_& m) {
   const sim::SweepGrid grid;
   m.def("sweep", &sweep, py::arg("robot"), py::arg("periods") = grid.periods, py::arg("strides") = grid.strides,
         py::arg("controllers") = grid.controllers, py::arg("controls") = grid.controls, py::arg("threads") = grid.threads,
-        py::arg("cycles") = py::none(),
-        "`legik sweep`: walks every period x stride x controller x control mode (cycles: 5 unless given) and returns "
+        py::arg("cycles") = py::none(), py::arg("gaits") = grid.gaits,
+        "`legik sweep`: walks every gait x period x stride x controller x control mode (cycles: 5 unless given; gaits: "
+        "empty for the gait= keyword's one) and returns "
         "sweep.json's list (one dict per walk: status walks | falls | short | refused, speed_cm_s, distance_ratio, "
         "cog_rms_mm, ...); the walk options are keywords as for robustness() (out= also writes sweep.json and "
         "sweep.csv). Walks in parallel with the GIL released.");

@@ -80,8 +80,13 @@ set_tests_properties(cli.robustness_tiny PROPERTIES LABELS long TIMEOUT 300)
 # The speed sweep on a tiny grid: two walks in parallel, its table, CSV (one row per walk, the
 # user guide's crawl walking) and JSON; and its bad input.
 add_test(NAME cli.sweep_tiny
-         COMMAND ${_scratch} sh -c "'$<TARGET_FILE:legik>' sweep --periods 2.5 --strides 0.08 --controllers method1 method3 --cycles 1 --no-figures --out '${_out}/sweep' && test $(grep -c '^servo,method[13],2.5,0.08,zmp,3.2,walks,' '${_out}/sweep/sweep.csv') -eq 2 && grep -q planned_speed_cm_s '${_out}/sweep/sweep.json'")
+         COMMAND ${_scratch} sh -c "'$<TARGET_FILE:legik>' sweep --periods 2.5 --strides 0.08 --controllers method1 method3 --cycles 1 --no-figures --out '${_out}/sweep' && test $(grep -c '^crawl,servo,method[13],2.5,0.08,zmp,3.2,walks,' '${_out}/sweep/sweep.csv') -eq 2 && grep -q planned_speed_cm_s '${_out}/sweep/sweep.json'")
 set_tests_properties(cli.sweep_tiny PROPERTIES TIMEOUT 300)
+# --gaits: one table and one row per gait (issue 19), torque mode, the trot's default 0.6 s.
+add_test(NAME cli.sweep_gaits
+         COMMAND ${_scratch} sh -c "mkdir -p '${_out}' && '$<TARGET_FILE:legik>' sweep --gaits trot walking_trot --periods 0.6 --strides 0.08 --controllers method3 --controls torque --cycles 2 --no-figures --out '${_out}/sweep_gaits' > '${_out}/sweep_gaits.txt' && grep -q '^trot, method3, torque control' '${_out}/sweep_gaits.txt' && grep -q '^walking_trot, method3, torque control' '${_out}/sweep_gaits.txt' && test $(grep -c '^trot,torque,method3,0.6,0.08,zmp,' '${_out}/sweep_gaits/sweep.csv') -eq 1 && test $(grep -c '^walking_trot,torque,method3,0.6,0.08,zmp,' '${_out}/sweep_gaits/sweep.csv') -eq 1")
+set_tests_properties(cli.sweep_gaits PROPERTIES TIMEOUT 300)
+legik_cli_error(sweep_bad_gait "sweep: unknown gait 'bogus' in --gaits" sweep --gaits trot bogus --out ${_out})
 legik_cli_error(sweep_bad_controller "unknown controller 'bogus'" sweep --controllers bogus --out ${_out})
 legik_cli_error(sweep_bad_threads "--threads must be >= 0" sweep --threads -1 --out ${_out})
 legik_cli_error(bad_feedforward "unknown servo feed-forward 'bogus'" walk --feedforward bogus --out ${_out})

@@ -42,8 +42,14 @@ def test_sweep_equals_the_command_line(cli, tmp_path):
     # The walk options apply to every point (here a stride the grid overrides, and the COG plan).
     static = legik.sweep(LITTLEDOG, periods=[2.5], strides=[0.08], controllers=["method1"], cycles=1, cog_plan="static")
     assert static[0]["cog_plan"] == "static"
+    assert {p["gait"] for p in got} == {"crawl"}  # the robot's own gait, resolved
+    gaits = legik.sweep(LITTLEDOG, periods=[0.6], strides=[0.08], controllers=["method3"], controls=["torque"], cycles=1,
+                        gaits=["trot", "walking_trot"])
+    assert [p["gait"] for p in gaits] == ["trot", "walking_trot"]
     with pytest.raises(legik.InvalidArgument, match="at least one value"):
         legik.sweep(LITTLEDOG, periods=[])
+    with pytest.raises(legik.InvalidArgument, match="unknown gait 'bogus'"):
+        legik.sweep(LITTLEDOG, gaits=["bogus"])
 
 
 def test_describe_equals_the_command_line(cli, tmp_path):

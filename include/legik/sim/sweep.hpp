@@ -1,5 +1,5 @@
-// A grid of walks (`legik sweep`, Python's legik.sweep): gait periods × strides × controllers ×
-// control modes, every walk on its own thread, each point's outcome and metrics as the
+// A grid of walks (`legik sweep`, Python's legik.sweep): gaits × control modes × controllers ×
+// gait periods × strides, every walk on its own thread, each point's outcome and metrics as the
 // command's sweep.json and sweep.csv report them.
 #pragma once
 
@@ -15,9 +15,11 @@ struct SweepGrid {
   std::vector<double> strides = {0.08, 0.1, 0.12};               // m
   std::vector<std::string> controllers = {"method1", "method3", "adaptive"};
   std::vector<std::string> controls = {"servo"};
+  // Gait names as --gait takes them (trot, crawl, ...); empty: the walk options' own gait, one.
+  std::vector<std::string> gaits;
   int threads = 0;  // parallel walks; 0: all cores
-  // InvalidArgument on an empty axis, negative threads or an unknown controller or control
-  // mode (before any walk).
+  // InvalidArgument on an empty axis, negative threads or an unknown controller, control mode
+  // or gait (before any walk; "custom" takes its phases from the walk options).
   void validate() const;
 };
 
@@ -26,6 +28,7 @@ inline constexpr double kSweepMinDistanceRatio = 0.9;
 
 // One grid point and what its walk did.
 struct SweepPoint {
+  std::string gait;  // the gait walked ("auto" resolved to the robot's crawl or wave)
   std::string control, controller;
   double period = 0.0, stride = 0.0;
   std::string cog_plan;  // the COG plan walked (static | zmp; auto resolves per period)
@@ -37,7 +40,7 @@ struct SweepPoint {
   double distanceRatio() const { return metrics.planned_distance > 0 ? metrics.distance / metrics.planned_distance : 0.0; }
 };
 
-// Walks every point of `grid` (control, controller, period, stride, in that nesting), each with
+// Walks every point of `grid` (gait, control, controller, period, stride, in that nesting), each with
 // `base`'s other options; a point whose settings are refused is reported "refused" with why.
 std::vector<SweepPoint> runSweep(const RobotDescription& robot, const WalkOptions& base, const SweepGrid& grid);
 
