@@ -20,6 +20,7 @@ Standard library only; any Python 3.9+.
 import argparse
 import difflib
 import json
+import math
 import os
 import re
 import shutil
@@ -112,6 +113,28 @@ for _robot in GAIT_ROBOTS:
                 RUNS[gait_run("preset", _robot, _gait, _control, _method)] = (
                     ["walk", "--robot", GAIT_ROBOTS[_robot], "--gait", _gait, "--control", _control, "--controller",
                      _method, "--cycles", "10"] + QUIET)
+
+# Sustained loads (issue 18, target 2): 10 % of LittleDog's weight (0.1 × 2.7464 kg × 9.81 =
+# 2.694 N; 2.70 N given) on the base for 5 s from t = 1 s, from 8 directions, at the 1.2 s ZMP
+# pace (10 cycles) and the paper's 6 s static pace (3 cycles).
+SUSTAINED_FORCE = 2.70
+SUSTAINED_PACES = [("1.2", "10"), ("6", "3")]
+SUSTAINED_DIRECTIONS = [0, 45, 90, 135, 180, 225, 270, 315]
+
+
+def sustained_run(period, control, method, degrees):
+    return f"sustained_{period.replace('.', '_')}_{control}_{method}_{degrees}"
+
+
+for _period, _cycles in SUSTAINED_PACES:
+    for _control in ("servo", "torque"):
+        for _method in ("method1", "method3"):
+            for _deg in SUSTAINED_DIRECTIONS:
+                _fx = SUSTAINED_FORCE * math.cos(math.radians(_deg))
+                _fy = SUSTAINED_FORCE * math.sin(math.radians(_deg))
+                RUNS[sustained_run(_period, _control, _method, _deg)] = (
+                    ["walk", "--period", _period, "--cycles", _cycles, "--control", _control, "--controller", _method,
+                     "--push", f"1,{_fx:.4f},{_fy:.4f},5"] + QUIET)
 
 
 def command_text(run):
@@ -483,6 +506,23 @@ def code_block(path, language):
     return render
 
 
+def render_sustained(out):
+    header = ["pace", "mode", "method"] + [f"{d}°" for d in SUSTAINED_DIRECTIONS]
+    rows = []
+    for period, _ in SUSTAINED_PACES:
+        for control in ("servo", "torque"):
+            for method in ("method1", "method3"):
+                cells = []
+                for deg in SUSTAINED_DIRECTIONS:
+                    m = out[sustained_run(period, control, method, deg)][0]
+                    share = m["distance_m"] / m["planned_distance_m"] if m["planned_distance_m"] else 0.0
+                    cells.append(f"fell {m['end'].split('= ')[-1]}" if m["fell"] else f"{f(100 * share, 0)} %")
+                rows.append([f"{period} s", control, pretty(method)] + cells)
+    cmd = (f"legik walk --period P --cycles N --control C --controller M --push 1,FX,FY,5 "
+           f"(|F| = {SUSTAINED_FORCE:.2f} N, 10 % of LittleDog's weight, for 5 s; 0° pushes forward, 90° to the left)")
+    return [f"`{cmd}`; each cell the distance walked, of the planned:", ""] + table(header, rows)
+
+
 class Block:
     def __init__(self, name, doc, runs, render, fast):
         self.name, self.doc, self.runs, self.render, self.fast = name, doc, runs, render, fast
@@ -557,6 +597,9 @@ BLOCKS = [
           render_terrain, False),
     Block("terrain.speed", "docs/terrain.md",
           [f"terrain_sweep_{b}_{s}" for b in TERRAIN_SPEED_BOARDS for s in ("0.08", "0.09")], render_terrain_speed, False),
+    Block("robustness.sustained", "docs/robustness.md",
+          [sustained_run(p, c, m, d) for p, _ in SUSTAINED_PACES for c in ("servo", "torque") for m in ("method1", "method3")
+           for d in SUSTAINED_DIRECTIONS], render_sustained, False),
     Block("gaits.trot_targets", "docs/gaits.md",
           [gait_run("trot", r, c, m, k) for r in TROT_SETUPS for c, m, k in TROT_VARIANTS], render_trot_targets, False),
     Block("gaits.trot_commands", "docs/gaits.md",
