@@ -102,5 +102,53 @@ TEST(DynamicGaits, TheTrotReachesItsSpeedTargets) {
   }
 }
 
+// Issue 19's targets 2 and 3 in short form, torque mode, methods 1 and 3: the trotbot's default
+// 0.6 s trot turns at 0.5 rad/s and side-steps at 0.1 m/s on commands (achieved within 5 % of
+// the command, over whole cycles after its blend), and the walking trot walks 10 cycles on
+// LittleDog and the trotbot (the pace does not yet: docs/gaits.md).
+TEST(DynamicGaits, TheTrotFollowsTurnAndSideStepCommands) {
+  const std::string trotbot = kTestbots + "trotbot.robot.json";
+  const RobotDescription robot = RobotDescription::load(trotbot);
+  for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method3}) {
+    for (const Eigen::Vector3d& command : {Eigen::Vector3d(0.0, 0.0, 0.5), Eigen::Vector3d(0.0, 0.1, 0.0)}) {
+      SCOPED_TRACE(std::string(toString(method)) + ", command " + std::to_string(command.y()) + ", " +
+                   std::to_string(command.z()));
+      WalkOptions o;
+      o.robot = trotbot;
+      o.gait = "trot";
+      o.control = "torque";
+      o.commands = {"0:" + std::to_string(command.x()) + "," + std::to_string(command.y()) + "," + std::to_string(command.z())};
+      o.duration = 6.0;
+      WalkSimulation walk(robot, makeSettings(robot, o, method));
+      const WalkMetrics m = walk.run();
+      EXPECT_FALSE(m.fell) << m.end;
+      const CommandSegment* moving = nullptr;
+      for (const CommandSegment& seg : m.command_segments)
+        if (seg.commanded.norm() > 0.0) moving = &seg;
+      ASSERT_NE(moving, nullptr);
+      EXPECT_LT((moving->achieved - command).norm(), 0.05 * command.norm()) << moving->achieved.transpose();
+    }
+  }
+}
+
+TEST(DynamicGaits, TheWalkingTrotWalksTenCycles) {
+  for (const std::string& path : {kLittleDog, kTestbots + "trotbot.robot.json"}) {
+    const RobotDescription robot = RobotDescription::load(path);
+    for (BalanceMethod method : {BalanceMethod::Method1, BalanceMethod::Method3}) {
+      SCOPED_TRACE(robot.name + ", " + toString(method));
+      WalkOptions o;
+      o.robot = path;
+      o.gait = "walking_trot";
+      o.control = "torque";
+      o.cycles = 10;
+      WalkSimulation walk(robot, makeSettings(robot, o, method));
+      const WalkMetrics m = walk.run();
+      EXPECT_FALSE(m.fell) << m.end;
+      EXPECT_GT(m.distance, 0.9 * m.planned_distance);
+      EXPECT_LE(m.cone_usage_max, 1.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace legik::sim
