@@ -211,7 +211,7 @@ void WalkSimulation::computeFeedforward(const Eigen::VectorXd& qdot_command) {
   nonlinearEffects(model_, *ff_data_, q_, v_, ff_h_);
   // Mistry et al. 2010 (SPEC §10): the torques of M a + h in the contact-free directions of
   // the stance feet this tick's solve held.
-  feedforward_ = ff_solver_->solve(ff_M_, ff_h_, velocity_controller_->stanceJacobian(), ff_a_).tau;
+  feedforward_ = ff_solver_->solve(ff_M_, ff_h_, velocity_controller_->contactPointJacobian(), ff_a_).tau;
 }
 
 void WalkSimulation::servo(const Eigen::VectorXd& q_desired, const Eigen::VectorXd& qdot_desired, WalkSample* sample) {

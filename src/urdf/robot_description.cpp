@@ -99,6 +99,9 @@ FootContact readContact(const Reader& r, const json& c, const std::string& leg) 
   if (!c.contains("sole") || !c.at("sole").is_array()) r.fail(where + "a flat contact needs 'sole': [[x, y, z], ...]");
   const json& sole = c.at("sole");
   if (sole.size() < 3) r.fail(where + "a flat sole needs at least 3 points, got " + std::to_string(sole.size()));
+  if (sole.size() > static_cast<size_t>(GroundContact::kMaxSolePoints))
+    r.fail(where + "a flat sole has at most " + std::to_string(GroundContact::kMaxSolePoints) + " points, got " +
+           std::to_string(sole.size()));
   for (size_t i = 0; i < sole.size(); ++i) {
     const std::string point = "sole point " + std::to_string(i);
     const json& p = sole[i];
@@ -311,6 +314,19 @@ std::vector<int> RobotDescription::footFrames(const Model& model) const {
   std::vector<int> frames;
   for (const LegDescription& leg : legs) frames.push_back(model.frameIndex(leg.name + "_foot"));
   return frames;
+}
+
+std::vector<GroundContact> RobotDescription::groundContacts() const {
+  std::vector<GroundContact> out(legs.size());
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    if (!legs[i].contact.isFlat()) continue;
+    const std::vector<Eigen::Vector3d> sole = legs[i].solePointsInFootFrame();
+    if (static_cast<int>(sole.size()) > GroundContact::kMaxSolePoints)
+      throw ModelError(source + ": leg '" + legs[i].name + "': a sole of " + std::to_string(sole.size()) +
+                       " points, at most " + std::to_string(GroundContact::kMaxSolePoints));
+    for (const Eigen::Vector3d& p : sole) out[i].sole.push_back(p);
+  }
+  return out;
 }
 
 Eigen::VectorXd RobotDescription::stanceJoints(const Model& model) const {

@@ -55,6 +55,20 @@ class FixedVector {
 // World positions of a robot's feet (foot centres), indexed by leg in the description's order.
 using FootPositions = FixedVector<Eigen::Vector3d, kMaxLegs>;
 
+// How a foot meets the ground. A point foot (no sole) is held at one point in stance (3 rows: its
+// sphere's contact point) and carries one contact force. A flat foot (issue 21) is held whole (6
+// rows: its frame's position and its link's orientation, the 6-D contact), and its contact
+// forces act at its sole's points (the foot frame's coordinates, e.g. the sole's corners), which
+// is where the inverse dynamics distributes them: their pushing forces keep the centre of pressure
+// inside the sole.
+struct GroundContact {
+  static constexpr int kMaxSolePoints = 8;
+  FixedVector<Eigen::Vector3d, kMaxSolePoints> sole;  // empty: a point foot
+  bool flat() const { return !sole.empty(); }
+  int stanceRows() const { return flat() ? 6 : 3; }
+  int contactPoints() const { return flat() ? sole.size() : 1; }
+};
+
 // A set of legs (e.g. those in stance), as bits of a word: copying, testing and counting are
 // single instructions.
 class LegSet {

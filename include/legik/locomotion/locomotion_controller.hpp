@@ -17,6 +17,12 @@
 // foot's link: v_c = v_p + ω × (c − p) = v_p + r n × ω, i.e. J_c = J_p + r [n]× J_ω, so the
 // sphere may roll (its centre then moves r θ̇ over the ground) as MuJoCo's frictional sphere
 // does, and the stance rows ask for no slip. r = 0 holds the centre, the paper's reading.
+//
+// Flat feet (issue 21; GroundContact): a flat foot in stance is held whole, 6 rows [J_p; J_ω] of its
+// frame's position and its link's orientation (ẍ* = −D ẋ − J̇v for both); in swing it tracks its
+// position and an orientation (LocomotionReferences::swing_orientations; level by default). Its
+// contact forces act at the sole's points, whose Jacobians J_k = J_p − [R r_k]× J_ω (r_k in the
+// foot frame) are contactPointJacobian()'s rows for the inverse dynamics. Point feet are as above.
 #pragma once
 
 #include <Eigen/Core>
@@ -64,6 +70,8 @@ struct LocomotionReferences {
   LegSet stance;                                      // legs in contact (constrained)
   LegSet swing;                                       // legs tracking swing[leg] (not in stance)
   std::array<SplinePoint3d, kMaxLegs> swing_targets;  // desired swing feet (world), by leg
+  // Desired orientations (world) of flat swing feet, by leg (point feet ignore them).
+  std::array<Eigen::Matrix3d, kMaxLegs> swing_orientations = identities();
   SplinePoint2d cog;                                  // desired COG xy position and velocity, world
   double cog_height = 0.0;                            // desired COG z
   Eigen::Matrix3d base_orientation = Eigen::Matrix3d::Identity();  // desired R_b
@@ -75,6 +83,11 @@ struct LocomotionReferences {
   static LocomotionReferences standing(int legs) {
     LocomotionReferences r;
     r.stance = LegSet::all(legs);
+    return r;
+  }
+  static std::array<Eigen::Matrix3d, kMaxLegs> identities() {
+    std::array<Eigen::Matrix3d, kMaxLegs> r;
+    r.fill(Eigen::Matrix3d::Identity());
     return r;
   }
   // Leg `leg` swings (out of the stance), tracking `target`.
@@ -94,6 +107,12 @@ class LocomotionController {
   // The acceleration level with its PD gains.
   LocomotionController(const Model& model, std::span<const int> foot_frames, const BalanceConfig& config,
                        const AccelerationGains& gains);
+  // Either level, with each foot's contact (one per foot; flat feet's frames at their soles).
+  // Throws InvalidArgument unless there is one contact per foot.
+  LocomotionController(const Model& model, std::span<const int> foot_frames, std::span<const GroundContact> contacts,
+                       const BalanceConfig& config, const TaskGains& gains);
+  LocomotionController(const Model& model, std::span<const int> foot_frames, std::span<const GroundContact> contacts,
+                       const BalanceConfig& config, const AccelerationGains& gains);
 
   ControlLevel level() const { return level_; }
   int legCount() const { return legs_; }
@@ -144,6 +163,13 @@ class LocomotionController {
   // order), J_c of the contact-consistent inverse dynamics; and the right-hand sides of the last
   // solve.
   Eigen::Block<const Eigen::MatrixXd> stanceJacobian() const { return stance_.topRows(stance_rows_); }
+  // The contact points of the feet constrained on the last solve (3 rows each, leg order; a flat
+  // foot's sole points in order): J_c of the inverse dynamics, where the contact forces act. For
+  // point feet the same rows as stanceJacobian(). contactPointLeg(k): the leg of point k.
+  Eigen::Block<const Eigen::MatrixXd> contactPointJacobian() const { return contact_points_.topRows(3 * contact_point_count_); }
+  int contactPointCount() const { return contact_point_count_; }
+  int contactPointLeg(int k) const { return contact_point_leg_[k]; }
+  const GroundContact& footContact(int leg) const { return contacts_[leg]; }
   Eigen::VectorBlock<const Eigen::VectorXd> swingTarget() const { return swing_velocity_.head(swing_rows_); }
   const Eigen::VectorXd& cogxyTarget() const { return cogxy_velocity_; }     // 2
   const Eigen::VectorXd& postureTarget() const { return posture_velocity_; } // 4
@@ -154,9 +180,11 @@ class LocomotionController {
   bool distortionComputed() const { return distortion_computed_; }
 
  private:
-  LocomotionController(const Model& model, std::span<const int> foot_frames, const BalanceConfig& config,
-                       ControlLevel level, const AccelerationGains& gains);
+  LocomotionController(const Model& model, std::span<const int> foot_frames, std::span<const GroundContact> contacts,
+                       const BalanceConfig& config, ControlLevel level, const AccelerationGains& gains);
   void buildTasks(const LocomotionReferences& refs);
+  // A foot link's angular rows (z_j of each revolute joint up to it, I₃ for the base's ω).
+  void footAngularJacobian(int leg, Matrix3X& J) const;
 
   const Model& model_;
   int legs_;
@@ -165,7 +193,13 @@ class LocomotionController {
   AccelerationGains gains_;  // K_p only (and no stance damping) at the velocity level
   double contact_radius_ = 0.0;
   Data data_;
-  std::vector<Matrix3X> foot_jacobian_, contact_jacobian_;
+  std::array<GroundContact, kMaxLegs> contacts_{};
+  int stance_capacity_ = 0, point_capacity_ = 0;
+  std::vector<Matrix3X> foot_jacobian_, contact_jacobian_, foot_angular_jacobian_;  // the last: flat feet only
+  std::array<Eigen::Vector3d, kMaxLegs> foot_angular_velocity_, foot_angular_drift_;
+  Eigen::MatrixXd contact_points_;  // 3 · point capacity × nv
+  int contact_point_count_ = 0;
+  std::array<int, kMaxLegs * GroundContact::kMaxSolePoints> contact_point_leg_{};
   Matrix3X angular_jacobian_;  // scratch: a foot link's angular rows
   Matrix3X cog_jacobian_;
   // Measured task velocities J v and drifts J̇v (0 at the velocity level, or with v = 0).

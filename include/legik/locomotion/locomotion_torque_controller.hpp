@@ -48,6 +48,9 @@ class LocomotionTorqueController {
   // settings (negative armature or friction, limits of the wrong size or ≤ 0).
   LocomotionTorqueController(const Model& model, std::span<const int> foot_frames,
                              const TorqueControlSettings& settings = {});
+  // With each foot's contact (GroundContact: a flat foot's forces act at its sole's points).
+  LocomotionTorqueController(const Model& model, std::span<const int> foot_frames, std::span<const GroundContact> contacts,
+                             const TorqueControlSettings& settings = {});
 
   // Stage 1: the measured state (q; v, nv): kinematics, task velocities and drifts, M(q) (with
   // the armature) and h(q, v). The feet and COG of tasks() are then current.
@@ -78,7 +81,7 @@ class LocomotionTorqueController {
   Eigen::MatrixXd M_;
   Eigen::VectorXd h_;
   ContactConsistentTorques inverse_dynamics_;
-  Eigen::VectorXd stance_shares_;  // the shares of the constrained legs, in leg order
+  Eigen::VectorXd stance_shares_;  // the shares of the constrained legs' contact points, in order
 };
 
 }  // namespace legik

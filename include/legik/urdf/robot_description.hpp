@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "legik/locomotion/legs.hpp"
 #include "legik/model/model.hpp"
 
 namespace legik {
@@ -116,6 +117,10 @@ struct RobotDescription {
   std::vector<std::string> urdfWarnings() const;
   // Frame index of each leg's foot, in leg order (the model must come from buildModel()).
   std::vector<int> footFrames(const Model& model) const;
+  // Each leg's contact for the controllers, in leg order: a point, or a flat foot's sole points in
+  // its foot frame (solePointsInFootFrame). ModelError naming the file if a sole has more than
+  // GroundContact::kMaxSolePoints points.
+  std::vector<GroundContact> groundContacts() const;
   // The stance joint angles in the model's joint order; throws on an unknown joint name or an
   // angle outside the joint's limits.
   Eigen::VectorXd stanceJoints(const Model& model) const;

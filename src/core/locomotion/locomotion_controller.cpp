@@ -35,42 +35,87 @@ void addRollingRows(double r, const Matrix3X& angular, Matrix3X& J) {
   J.row(1) += r * angular.row(0);
 }
 Eigen::Vector3d rolling(double r, const Eigen::Vector3d& omega) { return {-r * omega.y(), r * omega.x(), 0.0}; }
+
+// One contact per foot (none given: point feet).
+std::array<GroundContact, kMaxLegs> contactsOf(std::span<const GroundContact> contacts, int legs) {
+  std::array<GroundContact, kMaxLegs> out{};
+  if (contacts.empty()) return out;
+  if (static_cast<int>(contacts.size()) != legs)
+    throw InvalidArgument("LocomotionController: " + std::to_string(contacts.size()) + " foot contacts for " +
+                          std::to_string(legs) + " feet");
+  for (int leg = 0; leg < legs; ++leg) {
+    for (const Eigen::Vector3d& p : contacts[leg].sole)
+      if (!p.allFinite()) throw InvalidArgument("LocomotionController: foot " + std::to_string(leg) + "'s sole point is not finite");
+    out[leg] = contacts[leg];
+  }
+  return out;
+}
+int stanceRowsOf(const std::array<GroundContact, kMaxLegs>& c, int legs) {
+  int rows = 0;
+  for (int leg = 0; leg < legs; ++leg) rows += c[leg].stanceRows();
+  return rows;
+}
+int contactPointsOf(const std::array<GroundContact, kMaxLegs>& c, int legs) {
+  int points = 0;
+  for (int leg = 0; leg < legs; ++leg) points += c[leg].contactPoints();
+  return points;
+}
+Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d S;
+  S << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+  return S;
+}
 }  // namespace
 
 LocomotionController::LocomotionController(const Model& model, std::span<const int> foot_frames,
                                            const BalanceConfig& config, const TaskGains& gains)
-    : LocomotionController(model, foot_frames, config, ControlLevel::Velocity, velocityLevelGains(gains)) {}
+    : LocomotionController(model, foot_frames, {}, config, ControlLevel::Velocity, velocityLevelGains(gains)) {}
 
 LocomotionController::LocomotionController(const Model& model, std::span<const int> foot_frames,
                                            const BalanceConfig& config, const AccelerationGains& gains)
-    : LocomotionController(model, foot_frames, config, ControlLevel::Acceleration, gains) {}
+    : LocomotionController(model, foot_frames, {}, config, ControlLevel::Acceleration, gains) {}
 
 LocomotionController::LocomotionController(const Model& model, std::span<const int> foot_frames,
-                                           const BalanceConfig& config, ControlLevel level,
+                                           std::span<const GroundContact> contacts, const BalanceConfig& config,
+                                           const TaskGains& gains)
+    : LocomotionController(model, foot_frames, contacts, config, ControlLevel::Velocity, velocityLevelGains(gains)) {}
+
+LocomotionController::LocomotionController(const Model& model, std::span<const int> foot_frames,
+                                           std::span<const GroundContact> contacts, const BalanceConfig& config,
                                            const AccelerationGains& gains)
+    : LocomotionController(model, foot_frames, contacts, config, ControlLevel::Acceleration, gains) {}
+
+LocomotionController::LocomotionController(const Model& model, std::span<const int> foot_frames,
+                                           std::span<const GroundContact> contacts, const BalanceConfig& config,
+                                           ControlLevel level, const AccelerationGains& gains)
     : model_(model),
       legs_(legCountOf(foot_frames)),
       level_(level),
       gains_(gains),
       data_(model),
+      contacts_(contactsOf(contacts, legs_)),
+      stance_capacity_(stanceRowsOf(contacts_, legs_)),
+      point_capacity_(contactPointsOf(contacts_, legs_)),
       foot_jacobian_(legs_, Matrix3X(3, model.velocityCount())),
       contact_jacobian_(legs_, Matrix3X(3, model.velocityCount())),
+      foot_angular_jacobian_(legs_, Matrix3X(3, model.velocityCount())),
+      contact_points_(3 * point_capacity_, model.velocityCount()),
       angular_jacobian_(3, model.velocityCount()),
       cog_jacobian_(3, model.velocityCount()),
       v_(Eigen::VectorXd::Zero(model.velocityCount())),
-      stance_target_(Eigen::VectorXd::Zero(3 * legs_)),
-      stance_(3 * legs_, model.velocityCount()),
-      swing_(3 * legs_, model.velocityCount()),
+      stance_target_(Eigen::VectorXd::Zero(stance_capacity_)),
+      stance_(stance_capacity_, model.velocityCount()),
+      swing_(stance_capacity_, model.velocityCount()),
       cogxy_(2, model.velocityCount()),
       posture_(4, model.velocityCount()),
-      swing_velocity_(Eigen::VectorXd::Zero(3 * legs_)),
+      swing_velocity_(Eigen::VectorXd::Zero(stance_capacity_)),
       cogxy_velocity_(2),
       posture_velocity_(4),
       joint_lower_(Eigen::VectorXd::Zero(model.jointCount())),
       joint_upper_(Eigen::VectorXd::Zero(model.jointCount())),
-      solver_(BalanceCapacity{model.velocityCount(), 3 * legs_, 3 * legs_, 2, 4}, config),
+      solver_(BalanceCapacity{model.velocityCount(), stance_capacity_, stance_capacity_, 2, 4}, config),
       result_(model.velocityCount()),
-      distortion_solver_(model.velocityCount(), 3 * legs_, 2, 3 * legs_) {
+      distortion_solver_(model.velocityCount(), stance_capacity_, 2, stance_capacity_) {
   for (int leg = 0; leg < legs_; ++leg) {
     if (foot_frames[leg] < 0 || foot_frames[leg] >= model.frameCount())
       throw InvalidArgument("LocomotionController: foot " + std::to_string(leg) + "'s frame " +
@@ -105,6 +150,13 @@ void LocomotionController::setJointBounds(const Eigen::Ref<const Eigen::VectorXd
   bounded_ = true;
 }
 
+void LocomotionController::footAngularJacobian(int leg, Matrix3X& J) const {
+  J.setZero();
+  J.middleCols<3>(model_.baseAngularIndex()).setIdentity();
+  for (int b = model_.frame(feet_[leg]).body; b > 0; b = model_.body(b).parent)
+    if (model_.body(b).joint_type == JointType::Revolute) J.col(Model::jointOfBody(b)) = data_.joint_axis[b];
+}
+
 void LocomotionController::setConfiguration(const Configuration& q) {
   forwardKinematics(model_, data_, q);
   centerOfGravity(model_, data_);
@@ -112,19 +164,21 @@ void LocomotionController::setConfiguration(const Configuration& q) {
   for (int leg = 0; leg < legs_; ++leg) {
     framePositionJacobian(model_, data_, feet_[leg], foot_jacobian_[leg]);
     contact_jacobian_[leg] = foot_jacobian_[leg];
-    if (contact_radius_ > 0.0) {
+    if (contacts_[leg].flat()) {
+      // A flat foot: its link's angular rows too (the 6-D contact and swing). Its contact point
+      // rows are the sole's (buildTasks); no rolling.
+      footAngularJacobian(leg, foot_angular_jacobian_[leg]);
+    } else if (contact_radius_ > 0.0) {
       // The angular rows of the foot's link: z_j of every revolute joint from the base to it,
       // I₃ for the base's ω (legik's Jacobian convention, SPEC §2).
-      angular_jacobian_.setZero();
-      angular_jacobian_.middleCols<3>(model_.baseAngularIndex()).setIdentity();
-      for (int b = model_.frame(feet_[leg]).body; b > 0; b = model_.body(b).parent)
-        if (model_.body(b).joint_type == JointType::Revolute)
-          angular_jacobian_.col(Model::jointOfBody(b)) = data_.joint_axis[b];
+      footAngularJacobian(leg, angular_jacobian_);
       addRollingRows(contact_radius_, angular_jacobian_, contact_jacobian_[leg]);
     }
   }
   v_.setZero();
-  for (auto* a : {&foot_velocity_, &foot_drift_, &contact_velocity_, &contact_drift_}) a->fill(Eigen::Vector3d::Zero());
+  for (auto* a : {&foot_velocity_, &foot_drift_, &contact_velocity_, &contact_drift_, &foot_angular_velocity_,
+                  &foot_angular_drift_})
+    a->fill(Eigen::Vector3d::Zero());
   cog_velocity_.setZero();
   cog_drift_.setZero();
   base_angular_velocity_.setZero();
@@ -143,8 +197,12 @@ void LocomotionController::setState(const Configuration& q, const Eigen::Ref<con
     foot_drift_[leg] = frameDrift(model_, data_, feet_[leg]);
     contact_velocity_[leg].noalias() = contact_jacobian_[leg] * v_;
     contact_drift_[leg] = foot_drift_[leg];
-    if (contact_radius_ > 0.0)
+    if (contacts_[leg].flat()) {
+      foot_angular_velocity_[leg].noalias() = foot_angular_jacobian_[leg] * v_;
+      foot_angular_drift_[leg] = data_.body_angular_drift[model_.frame(feet_[leg]).body];
+    } else if (contact_radius_ > 0.0) {
       contact_drift_[leg] += rolling(contact_radius_, data_.body_angular_drift[model_.frame(feet_[leg]).body]);
+    }
   }
   cog_velocity_.noalias() = cog_jacobian_ * v_;
   cog_drift_ = cogDrift(model_, data_);
@@ -158,11 +216,30 @@ void LocomotionController::buildTasks(const LocomotionReferences& refs) {
   // at the velocity level, −D ẋ_c − J̇v at the acceleration level (ẍ* = −D ẋ_c: a damped ẍ = 0).
   stance_rows_ = 0;
   swing_rows_ = 0;
+  contact_point_count_ = 0;
   for (int leg = 0; leg < legs_; ++leg) {
     if (refs.stance.contains(leg) && !refs.swing.contains(leg)) {
       stance_.middleRows<3>(stance_rows_) = contact_jacobian_[leg];
       stance_target_.segment<3>(stance_rows_) = -gains_.stance_damping * contact_velocity_[leg] - contact_drift_[leg];
       stance_rows_ += 3;
+      if (!contacts_[leg].flat()) {
+        contact_points_.middleRows<3>(3 * contact_point_count_) = contact_jacobian_[leg];
+        contact_point_leg_[contact_point_count_++] = leg;
+        continue;
+      }
+      // A flat foot held whole: its orientation too (ω_foot = J_ω v, its drift J̇_ω v), and its
+      // sole's points, v_k = v_p + ω × (R r_k): J_k = J_p − [R r_k]× J_ω.
+      stance_.middleRows<3>(stance_rows_) = foot_angular_jacobian_[leg];
+      stance_target_.segment<3>(stance_rows_) =
+          -gains_.stance_damping * foot_angular_velocity_[leg] - foot_angular_drift_[leg];
+      stance_rows_ += 3;
+      const Eigen::Matrix3d& R = data_.frame_rotation[feet_[leg]];
+      for (const Eigen::Vector3d& r : contacts_[leg].sole) {
+        auto rows = contact_points_.middleRows<3>(3 * contact_point_count_);
+        rows = foot_jacobian_[leg];
+        rows.noalias() -= skew(R * r) * foot_angular_jacobian_[leg];
+        contact_point_leg_[contact_point_count_++] = leg;
+      }
     } else if (refs.swing.contains(leg)) {
       const SplinePoint3d& ref = refs.swing_targets[leg];
       swing_.middleRows<3>(swing_rows_) = foot_jacobian_[leg];
@@ -171,6 +248,16 @@ void LocomotionController::buildTasks(const LocomotionReferences& refs) {
           taskFeedback<Eigen::Vector3d>(level_, gains_.swing, error, ref.velocity, foot_velocity_[leg], ref.acceleration) -
           foot_drift_[leg];
       swing_rows_ += 3;
+      if (contacts_[leg].flat()) {
+        // Its orientation, at rest at the reference (the sole lands as the orientation says).
+        swing_.middleRows<3>(swing_rows_) = foot_angular_jacobian_[leg];
+        const Eigen::Vector3d attitude = rotationLog(refs.swing_orientations[leg] * data_.frame_rotation[feet_[leg]].transpose());
+        swing_velocity_.segment<3>(swing_rows_) =
+            taskFeedback<Eigen::Vector3d>(level_, gains_.swing, attitude, Eigen::Vector3d::Zero(), foot_angular_velocity_[leg],
+                                          Eigen::Vector3d::Zero()) -
+            foot_angular_drift_[leg];
+        swing_rows_ += 3;
+      }
     }
   }
   cogxy_ = cog_jacobian_.topRows<2>();

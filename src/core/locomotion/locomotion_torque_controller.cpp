@@ -13,19 +13,31 @@ BalanceConfig withPostureDamping(BalanceConfig config, double damping) {
   config.posture_damping = damping;
   return config;
 }
+// The contact points of all feet together: one per point foot, a flat foot's sole points.
+int contactPointCapacity(std::span<const int> foot_frames, std::span<const GroundContact> contacts) {
+  if (contacts.empty()) return static_cast<int>(foot_frames.size());
+  int points = 0;
+  for (const GroundContact& c : contacts) points += c.contactPoints();
+  return points;
+}
 }  // namespace
 
 LocomotionTorqueController::LocomotionTorqueController(const Model& model, std::span<const int> foot_frames,
                                                        const TorqueControlSettings& settings)
+    : LocomotionTorqueController(model, foot_frames, {}, settings) {}
+
+LocomotionTorqueController::LocomotionTorqueController(const Model& model, std::span<const int> foot_frames,
+                                                       std::span<const GroundContact> contacts,
+                                                       const TorqueControlSettings& settings)
     : model_(model),
       armature_(settings.joint_armature),
       posture_damping_(settings.posture_damping),
-      tasks_(model, foot_frames, withPostureDamping(settings.controller, settings.posture_damping), settings.gains),
+      tasks_(model, foot_frames, contacts, withPostureDamping(settings.controller, settings.posture_damping), settings.gains),
       dynamics_data_(model),
       M_(Eigen::MatrixXd::Zero(model.velocityCount(), model.velocityCount())),
       h_(Eigen::VectorXd::Zero(model.velocityCount())),
-      inverse_dynamics_(model.jointCount(), static_cast<int>(foot_frames.size())),
-      stance_shares_(Eigen::VectorXd::Ones(static_cast<Eigen::Index>(foot_frames.size()))) {
+      inverse_dynamics_(model.jointCount(), contactPointCapacity(foot_frames, contacts)),
+      stance_shares_(Eigen::VectorXd::Ones(contactPointCapacity(foot_frames, contacts))) {
   if (!std::isfinite(armature_) || armature_ < 0)
     throw InvalidArgument("LocomotionTorqueController: joint armature must be finite and >= 0, got " +
                           std::to_string(armature_));
@@ -50,18 +62,17 @@ void LocomotionTorqueController::setState(const Configuration& q, const Eigen::R
 
 const ContactTorques& LocomotionTorqueController::solve(const LocomotionReferences& refs) {
   const BalanceResult& a = tasks_.solve(refs);
-  // J_c = the rows the solve held as stance constraints: the forces act where a keeps the feet.
-  return inverse_dynamics_.solve(M_, h_, tasks_.stanceJacobian(), a.qdot);
+  // J_c = the contact points of the feet the solve held: the forces act where a keeps the feet.
+  return inverse_dynamics_.solve(M_, h_, tasks_.contactPointJacobian(), a.qdot);
 }
 
 const ContactTorques& LocomotionTorqueController::solve(const LocomotionReferences& refs,
                                                         std::span<const double> shares) {
   const BalanceResult& a = tasks_.solve(refs);
-  // The stance Jacobian's contacts in leg order: the legs the solve constrained.
-  int k = 0;
-  for (int leg = 0; leg < tasks_.legCount(); ++leg)
-    if (refs.stance.contains(leg) && !refs.swing.contains(leg)) stance_shares_[k++] = shares[leg];
-  return inverse_dynamics_.solveDistributed(M_, h_, tasks_.stanceJacobian(), a.qdot, stance_shares_.head(k));
+  // The contact points in order, each with its leg's share (a flat foot's points alike).
+  const int k = tasks_.contactPointCount();
+  for (int i = 0; i < k; ++i) stance_shares_[i] = shares[tasks_.contactPointLeg(i)];
+  return inverse_dynamics_.solveDistributed(M_, h_, tasks_.contactPointJacobian(), a.qdot, stance_shares_.head(k));
 }
 
 }  // namespace legik
