@@ -77,6 +77,7 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     throw InvalidArgument(robot_.source + ": a walk needs 1 to " + std::to_string(kMaxLegs) + " legs, the robot has " +
                           std::to_string(legs_));
   feet_ = robot_.footFrames(model_);
+  contacts_ = robot_.groundContacts();
   for (const LegDescription& leg : robot_.legs) knees_.push_back(leg.knee_joint.empty() ? -1 : model_.jointIndex(leg.knee_joint));
 
   // The gait, made for this robot's legs.
@@ -118,7 +119,8 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
   mujoco_ = std::make_unique<MujocoRobot>(model_, robot_, generateMjcf(model_, robot_, scene));
   if (!physics_terrain_.empty()) mujoco_->fillHeightField(physics_terrain_);
   if (settings_.control == ControlMode::Servo) {
-    velocity_controller_ = std::make_unique<LocomotionController>(model_, feet_, settings_.controller, settings_.gains);
+    velocity_controller_ =
+        std::make_unique<LocomotionController>(model_, feet_, contacts_, settings_.controller, settings_.gains);
     controller_ = velocity_controller_.get();
   } else {
     TorqueControlSettings torque;
@@ -130,7 +132,7 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     // the revolute joints'; the prismatic joints' own, when it differs, is added in driveTorques.
     torque.joint_armature = robot_.servo.armature;
     torque.torque_limits = robot_.torqueLimits(model_);
-    torque_controller_ = std::make_unique<LocomotionTorqueController>(model_, feet_, torque);
+    torque_controller_ = std::make_unique<LocomotionTorqueController>(model_, feet_, contacts_, torque);
     controller_ = &torque_controller_->tasks();
     // The barrier needs every leg's knee (a description may name none); the branch to keep is
     // the stance posture's.
@@ -194,7 +196,9 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     ff_a_ = Eigen::VectorXd::Zero(nv);
     ff_M_ = Eigen::MatrixXd::Zero(nv, nv);
     ff_data_ = std::make_unique<Data>(model_);
-    ff_solver_ = std::make_unique<ContactConsistentTorques>(n, legs_);
+    int points = 0;
+    for (const GroundContact& c : contacts_) points += c.contactPoints();
+    ff_solver_ = std::make_unique<ContactConsistentTorques>(n, points);
   }
 }
 

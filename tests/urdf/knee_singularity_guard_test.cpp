@@ -15,6 +15,7 @@
 #include "legik/error.hpp"
 #include "legik/model/kinematics.hpp"
 #include "support/allocation_counter.hpp"
+#include "legik/urdf/robot_description.hpp"
 #include "support/littledog_fixture.hpp"
 
 namespace legik {
@@ -93,6 +94,33 @@ TEST(KneeSingularityGuard, StraightAngleIsWhereTheLegIsLongestAndItsJacobianSing
       const Eigen::Matrix3d stance_block = J.middleCols<3>(k - 2);
       EXPECT_GT(Eigen::JacobiSVD<Eigen::Matrix3d>(stance_block).singularValues()[2], 0.01);
     }
+  }
+}
+
+// A biped's knee, whose foot is beyond an ankle (the bipedbot: ankle pitch and roll below the
+// knee): at θ* hip pitch, knee and ankle pitch joint points line up, by forward kinematics.
+TEST(KneeSingularityGuard, StraightAngleOfAKneeAboveAnAnkleLinesUpHipKneeAndAnkle) {
+  const RobotDescription biped = RobotDescription::load(std::string(LEGIK_SOURCE_DIR) + "/robots/testbots/bipedbot.robot.json");
+  const Model model = biped.buildModel();
+  const std::vector<int> feet = biped.footFrames(model);
+  for (std::size_t leg = 0; leg < biped.legs.size(); ++leg) {
+    SCOPED_TRACE(biped.legs[leg].name);
+    const int knee = model.jointIndex(biped.legs[leg].knee_joint);
+    const int kb = Model::bodyOfJoint(knee);
+    ASSERT_NE(model.frame(feet[leg]).body, kb);  // the foot is not on the knee's body
+    Configuration q = Configuration::neutral(model);
+    q.joints = biped.stanceJoints(model);
+    q.joints[knee] = KneeSingularityGuard::straightAngle(model, knee, feet[leg]);
+    Data d(model);
+    forwardKinematics(model, d, q);
+    int ankle = model.frame(feet[leg]).body;
+    while (model.body(ankle).parent != kb) ankle = model.body(ankle).parent;
+    const Eigen::Vector3d to_hip = d.body_position[model.body(kb).parent] - d.body_position[kb];
+    const Eigen::Vector3d to_ankle = d.body_position[ankle] - d.body_position[kb];
+    // In the plane normal to the knee's axis (the hip's own offset along it does not count).
+    const Eigen::Vector3d a = d.joint_axis[kb].normalized();
+    const Eigen::Vector3d h = to_hip - a.dot(to_hip) * a, k = to_ankle - a.dot(to_ankle) * a;
+    EXPECT_NEAR(h.normalized().dot(k.normalized()), -1.0, 1e-9);
   }
 }
 
@@ -175,9 +203,9 @@ TEST(KneeSingularityGuard, BadInputIsRefusedInOneLine) {
   straight[d.knees[2]] = std::atan2(0.0265, 0.0985);
   EXPECT_NE(message([&] { KneeSingularityGuard(d.model, d.knees, d.feet_list, straight); }).find("hl_knee"),
             std::string::npos);
-  std::vector<int> hips = d.knees;
-  hips[1] -= 1;  // fr_hip_pitch: the foot is not on its body
-  EXPECT_NE(message([&] { KneeSingularityGuard(d.model, hips, d.feet_list, d.stance); }).find("is not on the body of knee joint 'fr_hip_pitch'"),
+  std::vector<int> crossed = d.feet_list;
+  std::swap(crossed[0], crossed[1]);  // fr_knee with the fl foot: not below it
+  EXPECT_NE(message([&] { KneeSingularityGuard(d.model, d.knees, crossed, d.stance); }).find("is not below knee joint"),
             std::string::npos);
   EXPECT_NE(message([&] { KneeSingularityGuard(d.model, d.knees, {d.feet[0]}, d.stance); }).find("4 knees but 1 feet"),
             std::string::npos);

@@ -15,7 +15,8 @@
 // lift the body onto the mesa (method 3).
 //
 // The straight angle θ* of a knee (joint frame = its body frame, axis a) in closed form: with p
-// the foot point in the knee's frame and o the parent joint's origin (where the hip-pitch axis
+// the foot point in the knee's frame (for a foot below the knee's body, beyond an ankle: the joint
+// point of the knee body's child towards it, the ankle) and o the parent joint's origin (where the hip-pitch axis
 // passes) in the knee's frame at θ = 0, both projected on the plane normal to a, the distance
 // ‖Rot(a, θ) p − o‖ is largest where Rot(a, θ*) p points along −o:
 //   θ* = atan2(a · (p⊥ × (−o⊥)), p⊥ · (−o⊥)).
@@ -54,15 +55,15 @@ struct KneeGuardSettings {
 
 class KneeSingularityGuard {
  public:
-  // One entry per leg: the knee's joint index, the foot frame (on the knee's body), and the
-  // joints' reference angles (n: the posture whose branch each knee keeps). Throws
-  // InvalidArgument on sizes, indices, a foot frame on another body, a reference at the
+  // One entry per leg: the knee's joint index, the foot frame (on the knee's body or below it),
+  // and the joints' reference angles (n: the posture whose branch each knee keeps). Throws
+  // InvalidArgument on sizes, indices, a foot frame not below the knee, a reference at the
   // straight angle, or settings out of range (negative, not finite).
   KneeSingularityGuard(const Model& model, const std::vector<int>& knee_joints, const std::vector<int>& foot_frames,
                        const Eigen::Ref<const Eigen::VectorXd>& reference_joints, const KneeGuardSettings& settings = {});
 
   // θ* of one knee (the closed form above). Throws InvalidArgument if the foot frame is not on
-  // the knee's body or the knee is not revolute.
+  // the knee's body or below it, or the knee is not revolute.
   static double straightAngle(const Model& model, int knee_joint, int foot_frame);
 
   int legCount() const { return static_cast<int>(knees_.size()); }

@@ -116,6 +116,7 @@ class WalkSimulation {
   Model model_;
   int legs_ = 0;
   std::vector<int> feet_, knees_;
+  std::vector<GroundContact> contacts_;  // each foot's: a point, or a flat sole's points
   std::unique_ptr<MujocoRobot> mujoco_;
   std::unique_ptr<LocomotionController> velocity_controller_;       // servo mode
   std::unique_ptr<LocomotionTorqueController> torque_controller_;  // torque mode

@@ -33,13 +33,21 @@ double KneeSingularityGuard::straightAngle(const Model& model, int knee_joint, i
   const Frame& foot = model.frame(foot_frame);
   if (knee.joint_type != JointType::Revolute)
     throw InvalidArgument("KneeSingularityGuard: knee joint '" + knee.joint_name + "' is not revolute");
-  if (foot.body != b)
-    throw InvalidArgument("KneeSingularityGuard: foot frame '" + foot.name + "' is not on the body of knee joint '" +
-                          knee.joint_name + "'");
+  // The point the knee straightens towards: the foot on the knee's body, or (an ankle beyond the
+  // knee, as a biped's) the joint point of the knee body's child on the way to the foot, the ankle:
+  // the leg is straight when hip, knee and ankle line up, whatever the ankle then does.
+  Eigen::Vector3d p = foot.translation;
+  if (foot.body != b) {
+    int child = foot.body;
+    while (child > 0 && model.body(child).parent != b) child = model.body(child).parent;
+    if (child <= 0)
+      throw InvalidArgument("KneeSingularityGuard: foot frame '" + foot.name + "' is not below knee joint '" +
+                            knee.joint_name + "'");
+    p = model.body(child).origin_translation;
+  }
   const Eigen::Vector3d a = knee.axis.normalized();
   // The parent's origin (its joint's point) in the knee's frame at θ = 0: x_parent = R0 x + t.
   const Eigen::Vector3d o = -knee.origin_rotation.transpose() * knee.origin_translation;
-  const Eigen::Vector3d p = foot.translation;
   const Eigen::Vector3d p_perp = p - a.dot(p) * a, target = -(o - a.dot(o) * a);
   if (p_perp.norm() < 1e-12 || target.norm() < 1e-12)
     throw InvalidArgument("KneeSingularityGuard: the foot or the parent joint of knee '" + knee.joint_name +
