@@ -336,6 +336,7 @@ void WalkSimulation::settle() {
   FootPositions feet;
   for (int leg = 0; leg < legs_; ++leg) feet.push_back(controller_->footPosition(leg));
   GaitSettings gait = gait_settings_;
+  gait.soles = soleOutlines(contacts_);
   if (settings_.cog_plan == CogPlan::Zmp && gait.zmp_height == 0.0) {
     // The cart-table height: the COG above the floor under the feet (foot centres − radius).
     double floor = 0.0;
@@ -416,6 +417,10 @@ void WalkSimulation::references(const GaitPhase& phase, LocomotionReferences& re
   refs.swing = phase.swinging;
   for (int leg = 0; leg < legs_; ++leg)
     if (refs.swing.contains(leg)) refs.swing_targets[leg] = gait_->foot(leg, t_);
+  // A flat foot swings level, facing the heading, and so lands.
+  const Eigen::Matrix3d level = Eigen::AngleAxisd(gait_->heading().yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (int leg = 0; leg < legs_; ++leg)
+    if (refs.swing.contains(leg) && contacts_[leg].flat()) refs.swing_orientations[leg] = level;
   // Where a swing that ends now was headed: the foothold it planned. (Once it has ended, the
   // gait's stance position is the measured foot, which for a foot still in the air is above it.)
   for (int leg = 0; leg < legs_; ++leg)
@@ -611,7 +616,8 @@ void WalkSimulation::record(const LocomotionReferences& refs, const BalanceResul
   if (!refs.swing.empty()) {
     FootPositions feet;
     for (int leg = 0; leg < legs_; ++leg) feet.push_back(s.foot[leg]);
-    s.stability_margin = SupportPolygon::ofFeet(feet, s.stance).margin(s.cog.head<2>());
+    s.stability_margin =
+        SupportPolygon::ofFeet(feet, s.stance, gait_settings_.soles, rollPitchYaw(q_.base_orientation).z()).margin(s.cog.head<2>());
   }
   s.base_position = q_.base_position;
   s.base_rpy = rollPitchYaw(q_.base_orientation);

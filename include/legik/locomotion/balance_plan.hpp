@@ -40,6 +40,7 @@ struct SupportMode {
   double end = std::numeric_limits<double>::infinity();
   LegSet stance;
   FootPositions feet;  // every leg's position in this mode (a swinging leg: where it will land)
+  double yaw = 0.0;    // the heading in this mode: flat soles lie level, turned by it
   // A stand that ends the plan (after a walk, or while no command asks to walk): the reference
   // moves to the feet's centroid over BalanceSettings::final_move, then rests there. A stand
   // before a cycle starts holds the reference where it is.
@@ -70,6 +71,9 @@ class BalancePlan {
   // Allocates here only.
   BalancePlan(const BalanceSettings& settings, int leg_count, const Eigen::Vector2d& start, int max_modes,
               double horizon);
+
+  // Flat feet's sole outlines (empty for point feet, the default): their regions are the soles'.
+  void setSoles(const SoleOutlines& soles) { soles_ = soles; }
 
   // Re-plans from `now` over `modes` (in time order, contiguous, the first containing `now`,
   // the last open-ended or followed by nothing the plan must know). Returns the smallest margin
@@ -109,6 +113,7 @@ class BalancePlan {
   SplinePoint2d referenceAt(double t) const;
 
   BalanceSettings settings_;
+  SoleOutlines soles_{};
   int legs_ = 0;
   std::vector<Piece> pieces_;  // capacity 2 · max_modes + 2
   int piece_count_ = 0;

@@ -90,6 +90,9 @@ struct GaitTerrain {
 
 struct GaitSettings {
   GaitPattern pattern;                 // which legs swing when (and the period)
+  // Flat feet's sole outlines (soleOutlines of the robot's contacts); empty: point feet. Their
+  // support regions are the soles', level and facing the heading.
+  SoleOutlines soles{};
   double stride = 0.08;                // m per cycle: the default command v_x = stride / period
   double lift_height = 0.025;          // m, swing apex above the lift-off→target line
   double stability_margin = 0.015;     // m, min COG (ZMP) distance to the support region's edge in a swing

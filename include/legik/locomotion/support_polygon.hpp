@@ -10,14 +10,19 @@
 #include "legik/config.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 
 #include "legik/locomotion/legs.hpp"
 
 namespace legik {
 
-// Up to two flat feet of four sole points, or eight point feet.
+// Up to two flat feet of eight sole points, or eight point feet.
 inline constexpr int kMaxSupportVertices = 16;
+
+// Each leg's sole outline in its foot frame's xy (GroundContact::sole's), empty for a point foot.
+using SoleOutlines = std::array<FixedVector<Eigen::Vector2d, GroundContact::kMaxSolePoints>, kMaxLegs>;
+SoleOutlines soleOutlines(std::span<const GroundContact> contacts);
 
 // A convex region of the floor plane (world x, y): the vertices of its boundary in
 // counter-clockwise order without repeated or collinear vertices, or a segment (2 vertices),
@@ -31,6 +36,9 @@ class SupportPolygon {
   // The hull of the xy of the feet in `legs` (or of all `feet`).
   static SupportPolygon ofFeet(const FootPositions& feet, LegSet legs);
   static SupportPolygon ofFeet(const FootPositions& feet) { return ofFeet(feet, LegSet::all(feet.size())); }
+  // With flat feet: each flat leg of `legs` gives its sole's points, turned by `yaw` about z
+  // (level soles facing the heading) around its foot; a point foot its position.
+  static SupportPolygon ofFeet(const FootPositions& feet, LegSet legs, const SoleOutlines& soles, double yaw);
 
   int size() const { return vertices_.size(); }
   bool empty() const { return vertices_.empty(); }

@@ -82,7 +82,7 @@ double BalancePlan::plan(double now, std::span<const SupportMode> modes) {
     } else if (m == 0 && planned_) {
       holds_[m] = kept;
     } else {
-      const SupportPolygon region = SupportPolygon::ofFeet(mode.feet, mode.stance);
+      const SupportPolygon region = SupportPolygon::ofFeet(mode.feet, mode.stance, soles_, mode.yaw);
       // A region with area keeps the margin up to half its inradius; a segment (two feet) up to
       // a quarter of its length from either end; a point is the hold itself.
       // The static plan needs area (the COG itself must be inside); the ZMP may rest on a line.

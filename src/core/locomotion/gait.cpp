@@ -179,6 +179,7 @@ Gait::Gait(const GaitSettings& settings, const FootPositions& feet, const Planar
   balance.zmp_height = settings_.zmp_height;
   balance.final_move = final_move_;
   balance_ = BalancePlan(balance, legs_, start.position, max_modes, horizon_ + p.period);
+  balance_.setSoles(settings_.soles);
   degradation_.smallest_margin = settings_.stability_margin;
 
   checkPlan();
@@ -250,7 +251,7 @@ double Gait::plannedSupportRoom(const VelocityCommand& u) const {
       }
     }
     if (stance.count() < 3) return std::numeric_limits<double>::infinity();
-    const SupportPolygon region = SupportPolygon::ofFeet(feet, stance);
+    const SupportPolygon region = SupportPolygon::ofFeet(feet, stance, settings_.soles, frame_.pose().yaw);
     room = std::min(room, region.hasArea() ? region.inradius() : 0.0);
   }
   return room;
@@ -421,7 +422,7 @@ void Gait::planStep(PlannedStep& s, const Eigen::Vector3d& start, const Eigen::V
   const auto keepsMargin = [&](const Eigen::Vector3d& c) {
     if (next < 0) return true;  // a final stand has every foot down
     feet[s.leg] = c;
-    return SupportPolygon::ofFeet(feet, stance).inradius() >= settings_.stability_margin;
+    return SupportPolygon::ofFeet(feet, stance, settings_.soles, at.yaw).inradius() >= settings_.stability_margin;
   };
   // A step down (judged at the nominal foothold): see StepDownRules above. "Front": ahead of the
   // feet's centroid along the heading.
@@ -635,11 +636,13 @@ void Gait::buildModes(double now) {
   current.start = now;
   current.stance = stance;
   current.feet = feet;
+  current.yaw = frame_.pose().yaw;
   for (int e = 0; e < events.size() && mode_count_ + 1 < capacity;) {
     const double time = events[e].time;
     current.end = time;
     modes_[mode_count_++] = current;
     current.start = time;
+    current.yaw = frame_.predict(time).yaw;
     for (; e < events.size() && events[e].time <= time + kSameTime; ++e) {
       if (events[e].step < 0) continue;
       const PlannedStep& s = stepAt(events[e].step);

@@ -1,5 +1,7 @@
 #include "legik/locomotion/support_polygon.hpp"
 
+#include <Eigen/Geometry>
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
@@ -85,6 +87,29 @@ SupportPolygon SupportPolygon::ofFeet(const FootPositions& feet, LegSet legs) {
   int n = 0;
   for (int leg = 0; leg < feet.size(); ++leg)
     if (legs.contains(leg)) xy[n++] = feet[leg].head<2>();
+  return hull(std::span<const Eigen::Vector2d>(xy.data(), n));
+}
+
+SoleOutlines soleOutlines(std::span<const GroundContact> contacts) {
+  SoleOutlines out{};
+  for (int leg = 0; leg < static_cast<int>(contacts.size()) && leg < kMaxLegs; ++leg)
+    for (const Eigen::Vector3d& p : contacts[leg].sole) out[leg].push_back(p.head<2>());
+  return out;
+}
+
+SupportPolygon SupportPolygon::ofFeet(const FootPositions& feet, LegSet legs, const SoleOutlines& soles, double yaw) {
+  std::array<Eigen::Vector2d, kMaxSupportVertices> xy;
+  const Eigen::Rotation2Dd turn(yaw);
+  int n = 0;
+  for (int leg = 0; leg < feet.size(); ++leg) {
+    if (!legs.contains(leg)) continue;
+    if (soles[leg].empty()) {
+      if (n < kMaxSupportVertices) xy[n++] = feet[leg].head<2>();
+      continue;
+    }
+    for (const Eigen::Vector2d& r : soles[leg])
+      if (n < kMaxSupportVertices) xy[n++] = feet[leg].head<2>() + turn * r;
+  }
   return hull(std::span<const Eigen::Vector2d>(xy.data(), n));
 }
 
