@@ -74,8 +74,8 @@ const std::vector<WalkOption>& walkOptions() {
     t.push_back(option("swing_fraction", &O::swing_fraction,
                        "One-leg-at-a-time gaits: share of each leg's slot it swings, in (0, 1) (default: 0.5 static plan, 0.7 zmp)"));
     t.push_back(option("gait", &O::gait,
-                       "auto (the robot's: crawl, or wave beyond four legs) | crawl | wave | walking_trot | trot | pace | "
-                       "bound | tripod | stand | custom (with --gait-phases and --gait-swing)",
+                       "auto (the robot's: crawl; wave beyond four legs; walk for two) | crawl | wave | walking_trot | trot | pace | "
+                       "bound | tripod | walk (a biped's) | stand | custom (with --gait-phases and --gait-swing)",
                        true));
     t.push_back(option("gait_phases", &O::gait_phases, "Custom gait: each leg's lift-off phase in [0, 1), leg order"));
     t.push_back(option("gait_swing", &O::gait_swing, "Custom gait: each leg's swing share of the cycle in (0, 1) (one value: all legs)"));
@@ -222,11 +222,14 @@ WalkSettings makeSettings(const RobotDescription& robot, const WalkOptions& o, B
   } else if (!o.gait_phases.empty() || !o.gait_swing.empty()) {
     throw InvalidArgument("--gait-phases and --gait-swing need --gait custom");
   }
-  const bool needs_zmp = s.pattern.name == "trot" || s.pattern.name == "walking_trot" || s.pattern.name == "pace" ||
-                         s.pattern.name == "bound";
+  const bool two_feet_gait = s.pattern.name == "trot" || s.pattern.name == "walking_trot" || s.pattern.name == "pace" ||
+                             s.pattern.name == "bound";
+  // The biped's walk has its robot's period (its description's gait); the quadrupeds' two-feet
+  // gaits their own, below.
+  const bool needs_zmp = two_feet_gait || s.pattern.name == "walk";
   // The robot's period is a crawl's (LittleDog: 6 s, a trot's swing of 3 s falls within 1.1 s):
   // the dynamic gaits bring their own unless --period says otherwise.
-  if (needs_zmp && !o.period) s.pattern.period = kDynamicGaitPeriod;
+  if (two_feet_gait && !o.period) s.pattern.period = kDynamicGaitPeriod;
   if (o.cog_plan == "auto")
     s.cog_plan = s.pattern.period >= kStaticPlanShortestPeriod && !needs_zmp ? CogPlan::Static : CogPlan::Zmp;
   else s.cog_plan = parseCogPlan(o.cog_plan);

@@ -101,6 +101,8 @@ WalkSettings WalkSettings::forRobot(const RobotDescription& robot) {
   s.gait.stability_margin = robot.gait.margin;
   // More than four legs: the wave (one at a time) by default, the crawl's generalization.
   if (robot.legs.size() > 4) s.pattern.name = "wave";
+  // Two legs: the biped's walk (one foot or both down, never three).
+  if (robot.legs.size() == 2) s.pattern.name = "walk";
   return s;
 }
 

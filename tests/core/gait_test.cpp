@@ -188,6 +188,27 @@ TEST(GaitPattern, PresetsPairTheLegsTheirNamesSay) {
   const GaitPattern wave = gaitPreset("wave", 3.0, hex, hex_order, 0.5);
   EXPECT_EQ(wave.minimumStanceLegs(), 5);
   for (double p = 0.0005; p < 1.0; p += 0.001) EXPECT_GE(stanceAt(wave, p), 5) << p;
+  // A biped's walk (left foot at y > 0, right at y < 0): the right foot lifts at the cycle's
+  // start, the left at half, each 0.4 of the cycle in the air, so both feet stand for 0.1 of the
+  // cycle before each lift-off.
+  const std::vector<Eigen::Vector2d> biped = {Eigen::Vector2d(0.0, 0.1), Eigen::Vector2d(0.0, -0.1)};
+  const int biped_order[2] = {1, 0};
+  const GaitPattern walk = gaitPreset("walk", 1.6, biped, biped_order, 0.5);
+  EXPECT_EQ(walk.lift_off[1], 0.0);
+  EXPECT_EQ(walk.lift_off[0], 0.5);
+  EXPECT_EQ(walk.swing[0], 0.4);
+  EXPECT_EQ(walk.swing[1], 0.4);
+  EXPECT_EQ(walk.minimumStanceLegs(), 1);
+  int both = 0, steps = 0;
+  for (double p = 0.0005; p < 1.0; p += 0.001, ++steps) {
+    const int s = stanceAt(walk, p);
+    EXPECT_TRUE(s == 1 || s == 2) << p;
+    if (s == 2) ++both;
+    if (p > 0.4 && p < 0.5) {
+      EXPECT_EQ(s, 2) << p;
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(both) / steps, 0.2, 0.002);
 }
 
 TEST(GaitPattern, BadPatternsAreRefusedByName) {
@@ -206,6 +227,7 @@ TEST(GaitPattern, BadPatternsAreRefusedByName) {
   const std::vector<Eigen::Vector2d> hex = footprintOf(hexapodFeet());
   const int hex_order[6] = {5, 4, 3, 2, 1, 0};
   expectThrow([&] { gaitPreset("trot", 1.0, hex, hex_order, 0.5); }, "gait 'trot': needs four legs, two on each side");
+  expectThrow([&] { gaitPreset("walk", 1.0, fp, order, 0.5); }, "gait 'walk': needs two legs, one on each side");
   const int bad_order[4] = {0, 0, 1, 2};
   expectThrow([&] { oneLegAtATime("crawl", 6.0, bad_order, 0.5); }, "a permutation of the 4 legs, got {0, 0, 1, 2}");
   const double phases[2] = {0.1, 1.2}, shares[2] = {0.5, 0.5};

@@ -1,5 +1,5 @@
 // The bipedbot (34 kg, two flat soles) stands on its 6-D contacts in the walk (issue 21): the
-// stand gait for one 6 s cycle in both control modes, its soles held still, the COG held over
+// stand gait for 6 s in both control modes, its soles held still, the COG held over
 // them (torque mode tightly; servo mode's PD joints sag under the weight, and it still stands).
 #include <gtest/gtest.h>
 
@@ -20,6 +20,7 @@ TEST(BipedStand, TheBipedbotStandsOnItsFlatSolesInBothModes) {
     o.robot = path;
     o.gait = "stand";
     o.control = control;
+    o.period = 6.0;  // one 6 s stand (its gait's cycle is the walk's 1.6 s)
     o.cycles = 1;
     WalkSimulation walk(robot, makeSettings(robot, o, BalanceMethod::Method3));
     const WalkMetrics m = walk.run();

@@ -1,7 +1,7 @@
-// The bipedbot walks on its flat soles (issue 21): two legs in turn with double support between
-// (a custom gait: lift-offs at 0 and 1/2, each foot in the air 0.4 of the cycle), the cart-table
-// ZMP plan over the soles' polygons, torque mode, methods 1 and 3. 20 steps of 0.125 m at 0.8 s
-// each, docs/testbots.md's walk (the issue's target is 0.15 m steps).
+// The bipedbot walks on its flat soles (issue 21) from its defaults: the walk gait (two legs in
+// turn, each foot 0.4 of the cycle in the air, double support between), the cart-table ZMP plan
+// over the soles' polygons, its description's 1.6 s cycle and 0.25 m stride, torque mode,
+// methods 1 and 3: 20 steps of 0.125 m at 0.8 s each (the issue's target is 0.15 m steps).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -19,16 +19,12 @@ TEST(BipedWalk, TheBipedbotWalksTwentyStepsOnItsFlatSoles) {
     SCOPED_TRACE(toString(method));
     WalkOptions o;
     o.robot = path;
-    o.gait = "custom";
-    o.gait_phases = {0.0, 0.5};
-    o.gait_swing = {0.4};
-    o.cog_plan = "zmp";
     o.control = "torque";
-    o.period = 1.6;
-    o.stride = 0.25;
-    o.lift = 0.04;
     o.cycles = 10;
-    WalkSimulation walk(robot, makeSettings(robot, o, method));
+    const WalkSettings s = makeSettings(robot, o, method);
+    EXPECT_EQ(s.pattern.name, "walk");
+    EXPECT_EQ(s.cog_plan, CogPlan::Zmp);
+    WalkSimulation walk(robot, s);
     const WalkMetrics m = walk.run();
     EXPECT_FALSE(m.fell) << m.end;
     EXPECT_GT(m.distance, 0.95 * m.planned_distance);

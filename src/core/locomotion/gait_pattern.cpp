@@ -111,7 +111,8 @@ GaitPattern twoGroups(std::string name, double period, std::span<const int> grou
 }
 
 const std::vector<std::string>& gaitPresetNames() {
-  static const std::vector<std::string> names = {"crawl", "wave", "walking_trot", "trot", "pace", "bound", "tripod", "stand"};
+  static const std::vector<std::string> names = {"crawl", "wave", "walking_trot", "trot", "pace",
+                                                 "bound", "tripod", "walk",  "stand"};
   return names;
 }
 
@@ -138,6 +139,14 @@ GaitPattern gaitPreset(std::string_view name, double period, Footprint footprint
     for (int i = 0; i < n; ++i)
       group[i] = name == "pace" ? l.side[i] : name == "bound" ? l.rank[i] : (l.side[i] + l.rank[i]) % 2;
     if (name == "walking_trot") share = 0.4;
+  } else if (name == "walk") {
+    // A biped's walk: the legs in turn, each in the air 0.4 of the cycle, so both stand between
+    // (double support, 0.1 of the cycle twice) while the ZMP crosses from one sole to the other.
+    if (n != 2 || l.per_side[0] != 1 || l.per_side[1] != 1)
+      fail(name, "needs two legs, one on each side, got " + std::to_string(l.per_side[0]) + " left and " +
+                     std::to_string(l.per_side[1]) + " right");
+    for (int i = 0; i < n; ++i) group[i] = l.side[i];
+    share = 0.4;
   } else if (name == "tripod") {
     if (n != 6 || l.per_side[0] != 3 || l.per_side[1] != 3)
       fail(name, "needs six legs, three on each side, got " + std::to_string(l.per_side[0]) + " left and " +
@@ -153,7 +162,14 @@ GaitPattern gaitPreset(std::string_view name, double period, Footprint footprint
     throw InvalidArgument("unknown gait '" + std::string(name) + "' (choose " + known + ")");
   }
   hindRightFirst(l, group);
-  return twoGroups(std::string(name), period, std::span<const int>(group.begin(), n), share);
+  GaitPattern g = twoGroups(std::string(name), period, std::span<const int>(group.begin(), n), share);
+  // The walk lifts its first foot at the cycle's start, the second at half: its double supports
+  // end each half cycle. (Measured on the bipedbot, torque mode: lifting at 0.1 and 0.6 of the
+  // cycle, as the quadrupeds' two-group gaits do, method 1 turned 60° and fell at 2.0 s; at 0 and
+  // 0.5 both methods walk 10 cycles.)
+  if (name == "walk")
+    for (int i = 0; i < n; ++i) g.lift_off[i] = 0.5 * group[i];
+  return g;
 }
 
 GaitPattern customGait(double period, std::span<const double> lift_off, std::span<const double> swing) {
