@@ -136,6 +136,22 @@ for _period, _cycles in SUSTAINED_PACES:
                     ["walk", "--period", _period, "--cycles", _cycles, "--control", _control, "--controller", _method,
                      "--push", f"1,{_fx:.4f},{_fy:.4f},5"] + QUIET)
 
+# The biped (issue 21): the bipedbot from its description (the walk gait, 1.6 s cycles, 0.3 m
+# stride: the issue's 20 steps of 0.15 m at 0.8 s), and at 0.25 m, 10 cycles = 20 steps.
+BIPED = "robots/testbots/bipedbot.robot.json"
+BIPED_WALKS = [("0.3", "torque", "method1"), ("0.3", "torque", "method3"), ("0.3", "servo", "method1"),
+               ("0.3", "servo", "method3"), ("0.25", "torque", "method1"), ("0.25", "torque", "method3")]
+
+
+def biped_run(stride, control, method):
+    return f"biped_{stride.replace('.', '_')}_{control}_{method}"
+
+
+for _stride, _control, _method in BIPED_WALKS:
+    RUNS[biped_run(_stride, _control, _method)] = (
+        ["walk", "--robot", BIPED, "--control", _control, "--controller", _method, "--stride", _stride, "--cycles", "10"]
+        + QUIET)
+
 
 def command_text(run):
     return "legik " + " ".join(RUNS[run])
@@ -523,6 +539,19 @@ def render_sustained(out):
     return [f"`{cmd}`; each cell the distance walked, of the planned:", ""] + table(header, rows)
 
 
+def render_biped(out):
+    header = ["step [m]", "mode", "method", "walked / planned [m]", "fell", "speed [m/s]", "COG xy rms [mm]",
+              "stance slip max [mm]", "heading error end [°]"]
+    rows = []
+    for stride, control, method in BIPED_WALKS:
+        m = out[biped_run(stride, control, method)][0]
+        rows.append([f(float(stride) / 2, 3), control, pretty(method),
+                     f"{f(m['distance_m'], 3)} / {f(m['planned_distance_m'], 2)}", fell_text(m), f(m["speed_m_s"], 3),
+                     mm(m["cog_xy_rms_m"], 2), mm(m["stance_slip_max"], 1), f(m["final_heading_error_rad"] * 57.29578, 1)])
+    cmd = f"legik walk --robot {BIPED} --control C --controller M --stride S --cycles 10"
+    return [f"`{cmd}` (the walk gait, 1.6 s cycles: 0.8 s per step; a step is half the stride):", ""] + table(header, rows)
+
+
 class Block:
     def __init__(self, name, doc, runs, render, fast):
         self.name, self.doc, self.runs, self.render, self.fast = name, doc, runs, render, fast
@@ -600,6 +629,7 @@ BLOCKS = [
     Block("robustness.sustained", "docs/robustness.md",
           [sustained_run(p, c, m, d) for p, _ in SUSTAINED_PACES for c in ("servo", "torque") for m in ("method1", "method3")
            for d in SUSTAINED_DIRECTIONS], render_sustained, False),
+    Block("testbots.biped", "docs/testbots.md", [biped_run(*w) for w in BIPED_WALKS], render_biped, False),
     Block("gaits.trot_targets", "docs/gaits.md",
           [gait_run("trot", r, c, m, k) for r in TROT_SETUPS for c, m, k in TROT_VARIANTS], render_trot_targets, False),
     Block("gaits.trot_commands", "docs/gaits.md",

@@ -1,7 +1,7 @@
 // The bipedbot walks on its flat soles (issue 21) from its defaults: the walk gait (two legs in
 // turn, each foot 0.4 of the cycle in the air, double support between), the cart-table ZMP plan
-// over the soles' polygons, its description's 1.6 s cycle and 0.25 m stride, torque mode,
-// methods 1 and 3: 20 steps of 0.125 m at 0.8 s each (the issue's target is 0.15 m steps).
+// over the soles' polygons, its description's 1.6 s cycle and 0.3 m stride, torque mode,
+// methods 1 and 3: the issue's 20 steps of 0.15 m at 0.8 s each.
 #include <gtest/gtest.h>
 
 #include <string>
