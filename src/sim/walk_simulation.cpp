@@ -196,9 +196,7 @@ WalkSimulation::WalkSimulation(const RobotDescription& robot, const WalkSettings
     ff_a_ = Eigen::VectorXd::Zero(nv);
     ff_M_ = Eigen::MatrixXd::Zero(nv, nv);
     ff_data_ = std::make_unique<Data>(model_);
-    int points = 0;
-    for (const GroundContact& c : contacts_) points += c.contactPoints();
-    ff_solver_ = std::make_unique<ContactConsistentTorques>(n, points);
+    ff_solver_ = std::make_unique<ContactConsistentTorques>(n, velocity_controller_->contactPointCapacity());
   }
 }
 

@@ -168,6 +168,7 @@ class LocomotionController {
   // point feet the same rows as stanceJacobian(). contactPointLeg(k): the leg of point k.
   Eigen::Block<const Eigen::MatrixXd> contactPointJacobian() const { return contact_points_.topRows(3 * contact_point_count_); }
   int contactPointCount() const { return contact_point_count_; }
+  int contactPointCapacity() const { return point_capacity_; }  // with every foot in stance
   int contactPointLeg(int k) const { return contact_point_leg_[k]; }
   const GroundContact& footContact(int leg) const { return contacts_[leg]; }
   Eigen::VectorBlock<const Eigen::VectorXd> swingTarget() const { return swing_velocity_.head(swing_rows_); }

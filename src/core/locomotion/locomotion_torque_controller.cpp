@@ -13,13 +13,6 @@ BalanceConfig withPostureDamping(BalanceConfig config, double damping) {
   config.posture_damping = damping;
   return config;
 }
-// The contact points of all feet together: one per point foot, a flat foot's sole points.
-int contactPointCapacity(std::span<const int> foot_frames, std::span<const GroundContact> contacts) {
-  if (contacts.empty()) return static_cast<int>(foot_frames.size());
-  int points = 0;
-  for (const GroundContact& c : contacts) points += c.contactPoints();
-  return points;
-}
 }  // namespace
 
 LocomotionTorqueController::LocomotionTorqueController(const Model& model, std::span<const int> foot_frames,
@@ -36,8 +29,8 @@ LocomotionTorqueController::LocomotionTorqueController(const Model& model, std::
       dynamics_data_(model),
       M_(Eigen::MatrixXd::Zero(model.velocityCount(), model.velocityCount())),
       h_(Eigen::VectorXd::Zero(model.velocityCount())),
-      inverse_dynamics_(model.jointCount(), contactPointCapacity(foot_frames, contacts)),
-      stance_shares_(Eigen::VectorXd::Ones(contactPointCapacity(foot_frames, contacts))) {
+      inverse_dynamics_(model.jointCount(), tasks_.contactPointCapacity()),
+      stance_shares_(Eigen::VectorXd::Ones(tasks_.contactPointCapacity())) {
   if (!std::isfinite(armature_) || armature_ < 0)
     throw InvalidArgument("LocomotionTorqueController: joint armature must be finite and >= 0, got " +
                           std::to_string(armature_));

@@ -83,11 +83,8 @@ SupportPolygon SupportPolygon::hull(std::span<const Eigen::Vector2d> points) {
 }
 
 SupportPolygon SupportPolygon::ofFeet(const FootPositions& feet, LegSet legs) {
-  std::array<Eigen::Vector2d, kMaxLegs> xy;
-  int n = 0;
-  for (int leg = 0; leg < feet.size(); ++leg)
-    if (legs.contains(leg)) xy[n++] = feet[leg].head<2>();
-  return hull(std::span<const Eigen::Vector2d>(xy.data(), n));
+  static const SoleOutlines kPointFeet{};
+  return ofFeet(feet, legs, kPointFeet, 0.0);
 }
 
 SoleOutlines soleOutlines(std::span<const GroundContact> contacts) {
